@@ -1,0 +1,112 @@
+// Vite plugin: renders chapters/ into the chapter page (dev and build), ships KaTeX's CSS with woff2 fonts only,
+// preloads the first screen's two faces, and adds the tiny theme script that must run before first paint.
+//
+// Content errors fail `vite build` with file:line; in dev they are shown on the page. TG_CONTENT_ERRORS=warn turns
+// them into warnings for a build of a chapter that is still being written.
+import { createHash } from 'node:crypto';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Plugin, ResolvedConfig } from 'vite';
+import { renderChapter, renderToc, type Chapter } from './render.ts';
+import { escapeHtml } from './math.ts';
+
+export interface ChapterPluginOptions {
+  /** Folder of the chapter's *.md files. */
+  dir: string;
+}
+
+const BOOT_SOURCE = resolve(import.meta.dirname, '../app/theme-boot.js');
+const BOOT_DEV_URL = '/@tg/theme-boot.js';
+/** Faces the first screen needs (body math is Main-Regular + Math-Italic); the rest load when used. */
+const PRELOAD_FACES = ['KaTeX_Main-Regular', 'KaTeX_Math-Italic'];
+
+/** Keeps only the woff2 source of each KaTeX @font-face (every browser that runs this page reads woff2). */
+export function woff2Only(css: string): string {
+  return css.replace(/,\s*url\([^)]*\.woff\)\s*format\(["']woff["']\)/g, '').replace(/,\s*url\([^)]*\.ttf\)\s*format\(["']truetype["']\)/g, '');
+}
+
+export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
+  const dir = resolve(options.dir);
+  let config: ResolvedConfig;
+  let cached: Chapter | null = null;
+  let bootFile = '';
+  const chapter = () => (cached ??= renderChapter(dir));
+  const lenient = process.env.TG_CONTENT_ERRORS === 'warn';
+
+  return [
+    {
+      name: 'tg-chapter:katex-css',
+      enforce: 'pre',
+      config: () => ({
+        // The CSP (font-src from default-src 'self') refuses data: fonts, so fonts are never inlined.
+        build: { assetsInlineLimit: (file: string) => (/\.(woff2?|ttf|otf)$/.test(file) ? false : undefined) },
+      }),
+      transform(code, id) {
+        if (!/[\\/]katex[\\/]dist[\\/]katex(\.min)?\.css($|\?)/.test(id)) return null;
+        return { code: woff2Only(code), map: null };
+      },
+    },
+    {
+      name: 'tg-chapter',
+      configResolved(resolved) {
+        config = resolved;
+      },
+      buildStart() {
+        cached = null;
+        for (const file of chapter().files) this.addWatchFile(file);
+        if (config.command === 'build') {
+          const source = readFileSync(BOOT_SOURCE, 'utf8');
+          const hash = createHash('sha256').update(source).digest('base64url').slice(0, 8);
+          bootFile = `assets/theme-boot-${hash}.js`;
+          this.emitFile({ type: 'asset', fileName: bootFile, source });
+        }
+      },
+      configureServer(server) {
+        server.watcher.add(dir);
+        const onChange = (file: string) => {
+          if (!resolve(file).startsWith(dir) || !file.endsWith('.md')) return;
+          cached = null;
+          server.ws.send({ type: 'full-reload' });
+        };
+        server.watcher.on('change', onChange);
+        server.watcher.on('add', onChange);
+        server.watcher.on('unlink', onChange);
+        server.middlewares.use(BOOT_DEV_URL, (_req, res) => {
+          res.setHeader('Content-Type', 'text/javascript; charset=utf-8');
+          res.end(readFileSync(BOOT_SOURCE, 'utf8'));
+        });
+      },
+      transformIndexHtml: {
+        order: 'post',
+        handler(html, ctx) {
+          if (!html.includes('<!--tg:chapter-->')) return html;
+          const dev = !ctx.bundle;
+          const c = chapter();
+          let body = c.html;
+          if (c.errors.length) {
+            const report = `The chapter has ${c.errors.length} problem${c.errors.length > 1 ? 's' : ''}:\n  ${c.errors.join('\n  ')}`;
+            if (!dev && !lenient) throw new Error(`${report}\n(set TG_CONTENT_ERRORS=warn to build anyway)`);
+            config.logger.warn(report);
+            if (dev) body = `<div class="build-errors" role="alert"><pre>${escapeHtml(report)}</pre></div>\n${body}`;
+          }
+          if (c.files.length === 0) config.logger.warn(`[tg-chapter] no chapter files in ${dir}`);
+          for (const w of c.warnings) config.logger.warn(`[tg-chapter] ${w}`);
+
+          const toc = renderToc(c.toc);
+          const out = html.split('<!--tg:chapter-->').join(body).split('<!--tg:toc-->').join(toc);
+
+          const head: string[] = [`<script src="${dev ? BOOT_DEV_URL : `./${bootFile}`}"></script>`];
+          if (ctx.bundle) {
+            for (const face of PRELOAD_FACES) {
+              const asset = Object.keys(ctx.bundle).find((f) => new RegExp(`(^|/)${face}-[\\w-]+\\.woff2$`).test(f));
+              if (asset) head.push(`<link rel="preload" href="./${asset}" as="font" type="font/woff2" crossorigin>`);
+              else config.logger.warn(`[tg-chapter] no ${face}.woff2 in the bundle to preload`);
+            }
+          }
+          // Right after the CSP meta, before any stylesheet: the theme must be set before first paint.
+          return out.replace(/(<meta http-equiv="Content-Security-Policy"[^>]*>)/, (m) => `${m}\n    ${head.join('\n    ')}`);
+        },
+      },
+    },
+  ];
+}

@@ -1,0 +1,145 @@
+// Tiny DOM helpers for figure panels: build elements from data without innerHTML, plus the standard controls.
+
+type Attrs = Record<string, string | number | boolean | null | undefined>;
+type Child = Node | string | null | undefined | false;
+
+/** h('span', { class: 'x' }, 'text', other) — attributes are set with setAttribute, text with text nodes. */
+export function h<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Attrs = {}, ...children: Child[]): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === null || v === undefined || v === false) continue;
+    el.setAttribute(k, v === true ? '' : String(v));
+  }
+  for (const c of children) if (c !== null && c !== undefined && c !== false) el.append(c);
+  return el;
+}
+
+/** Math-ish text: `mathText('R(θ, v)ᵀ')` in italic serif; letters in `bold` are upright bold (vectors). */
+export function math(text: string, bold: readonly string[] = []): HTMLElement {
+  const el = h('span', { class: 'm' });
+  for (const part of text.split(/(\b[a-z]\b)/)) {
+    if (bold.includes(part)) el.append(h('b', {}, part));
+    else el.append(part);
+  }
+  return el;
+}
+
+export interface SliderOptions {
+  label: Node | string;
+  min: number;
+  max: number;
+  step: number;
+  value: number;
+  /** Text shown beside the slider and used as aria-valuetext. */
+  format: (x: number) => string;
+  onInput: (x: number) => void;
+}
+
+export interface Slider {
+  el: HTMLElement;
+  input: HTMLInputElement;
+  set(x: number): void;
+}
+
+/** A labelled range input with a fixed-width readout (no layout shift as the value changes). */
+export function slider(o: SliderOptions): Slider {
+  const input = h('input', { type: 'range', min: o.min, max: o.max, step: o.step, value: o.value });
+  const out = h('output', { class: 'readout' }, o.format(o.value));
+  const el = h('label', { class: 'slider' }, h('span', { class: 'slider-label' }, o.label), input, out);
+  let last = o.value;
+  input.addEventListener('input', () => o.onInput(Number(input.value)));
+  const set = (x: number) => {
+    if (x === last) return;
+    last = x;
+    const text = o.format(x);
+    if (Number(input.value) !== x) input.value = String(x);
+    if (out.textContent !== text) out.textContent = text;
+    input.setAttribute('aria-valuetext', text);
+  };
+  input.setAttribute('aria-valuetext', o.format(o.value));
+  return { el, input, set };
+}
+
+export interface Toggle {
+  el: HTMLButtonElement;
+  set(on: boolean): void;
+}
+
+/** A button with aria-pressed; its text swaps between the two labels (both reserved so its width is fixed). */
+export function toggle(offText: string, onText: string, onChange: (on: boolean) => void): Toggle {
+  const el = h('button', { type: 'button', class: 'toggle', 'aria-pressed': 'false', 'data-off': offText, 'data-on': onText }, offText);
+  let on = false;
+  el.addEventListener('click', () => onChange(!on));
+  return {
+    el,
+    set(v) {
+      if (v === on) return;
+      on = v;
+      el.setAttribute('aria-pressed', String(v));
+      el.textContent = v ? onText : offText;
+    },
+  };
+}
+
+export interface Segmented<V extends string | number> {
+  el: HTMLElement;
+  set(v: V): void;
+}
+
+/** A row of radio-like buttons (a step chooser, an axis chooser). */
+export function segmented<V extends string | number>(label: string, options: readonly { value: V; text: Node | string; title?: string }[], onChange: (v: V) => void): Segmented<V> {
+  const el = h('div', { class: 'segmented', role: 'radiogroup', 'aria-label': label });
+  const buttons = options.map((o) => {
+    const b = h('button', { type: 'button', role: 'radio', 'aria-checked': 'false', title: o.title }, o.text);
+    b.addEventListener('click', () => onChange(o.value));
+    b.addEventListener('keydown', (e) => {
+      const i = options.indexOf(o);
+      const j = e.key === 'ArrowRight' || e.key === 'ArrowDown' ? i + 1 : e.key === 'ArrowLeft' || e.key === 'ArrowUp' ? i - 1 : -2;
+      if (j === -2) return;
+      e.preventDefault();
+      e.stopPropagation();
+      const k = (j + options.length) % options.length;
+      onChange(options[k].value);
+      buttons[k].focus();
+    });
+    el.append(b);
+    return b;
+  });
+  let current: V | undefined;
+  return {
+    el,
+    set(v) {
+      if (v === current) return;
+      current = v;
+      options.forEach((o, i) => {
+        const on = o.value === v;
+        buttons[i].setAttribute('aria-checked', String(on));
+        buttons[i].tabIndex = on ? 0 : -1;
+      });
+    },
+  };
+}
+
+/** A text cell that is written only when its text changes. */
+export function liveText(cls = ''): { el: HTMLElement; set(text: string): void } {
+  const el = h('span', { class: cls });
+  let last = '';
+  return {
+    el,
+    set(text) {
+      if (text !== last) el.textContent = last = text;
+    },
+  };
+}
+
+/** Fixed-width number text: sign always reserved, U+2212 minus, no "−0.00". */
+export function fmt(x: number, digits = 2): string {
+  let s = x.toFixed(digits);
+  if (Number(s) === 0) s = (0).toFixed(digits);
+  return s.startsWith('-') ? `−${s.slice(1)}` : s;
+}
+
+/** Degrees text for an angle in radians: "60°". */
+export function fmtDeg(rad: number, digits = 0): string {
+  return `${fmt((rad * 180) / Math.PI, digits)}°`;
+}

@@ -1,0 +1,541 @@
+// <tg-figure name="…">: one figure's element — state, validation, layout, stills, keyboard, live region. No three here:
+// three.js and the figure's own module are separate chunks, loaded when the figure nears the viewport.
+import type { FigureDefinition, FigurePanel, HandleSpec, Source } from '../scenes/contract.ts';
+import type { MountedScene, SceneHost } from '../scenes/runtime.ts';
+import { ALL_FIELD_NAMES, SCHEMAS } from '../scenes/schemas.ts';
+import { isFigureName } from './figure-names.ts';
+import { h } from './dom.ts';
+import type { ThemeName } from './palette.ts';
+import { applyPartial, formatField, parseField, quote, type AnyState, type Schema, type Vec3Value } from './schema.ts';
+import { STYLES } from './styles.ts';
+import { observeProximity, unobserveProximity } from './proximity.ts';
+
+type FigureModule = { default: FigureDefinition };
+const FIGURE_MODULES = import.meta.glob<FigureModule>('../scenes/*/figure.ts');
+const loadRuntime = () => import('../scenes/runtime.ts');
+
+export type FigureStatus = 'waiting' | 'loading' | 'live' | 'still' | 'error';
+
+const reducedMotion = () => typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+const darkQuery = typeof matchMedia === 'function' ? matchMedia('(prefers-color-scheme: dark)') : null;
+
+const DEG = Math.PI / 180;
+
+export class TgFigure extends HTMLElement {
+  static get observedAttributes(): string[] {
+    return ['name', 'theme', ...ALL_FIELD_NAMES];
+  }
+
+  private readonly shadow: ShadowRoot;
+  private readonly wrap: HTMLElement;
+  private readonly stage: HTMLElement;
+  private readonly overlay: HTMLElement;
+  private readonly tools: HTMLElement;
+  private readonly strip: HTMLElement;
+  private readonly stripText: HTMLElement;
+  private readonly controlsEl: HTMLElement;
+  private readonly panelEl: HTMLElement;
+  private readonly live: HTMLElement;
+
+  private schema: Schema | null = null;
+  private current: AnyState = Object.freeze({});
+  private def: FigureDefinition | null = null;
+  private derived: unknown = null;
+  private panel: FigurePanel<AnyState, unknown> | null = null;
+  private mounted: MountedScene | null = null;
+  private loading: Promise<void> | null = null;
+  private near = false;
+  private visible = false;
+  private connected = false;
+  private reflecting = false;
+  private themeName: ThemeName = 'light';
+  private statusValue: FigureStatus = 'waiting';
+  private readyResolve: (() => void) | null = null;
+  private readyPromise: Promise<void>;
+  private readonly pendingAttrs = new Map<string, string>();
+  private alertTimer = 0;
+  private noticeText = '';
+  private hintText = '';
+  private liveTimer = 0;
+  private reflectTimer = 0;
+  private playRaf = 0;
+  private playLast = 0;
+  private lit: string | null = null;
+  private azimuthMemory = new Map<string, number>();
+  private themeObserver: MutationObserver | null = null;
+
+  constructor() {
+    super();
+    this.readyPromise = new Promise((r) => (this.readyResolve = r));
+    this.shadow = this.attachShadow({ mode: 'open' });
+    const style = document.createElement('style');
+    style.textContent = STYLES;
+    this.overlay = h('div', { class: 'overlay', part: 'overlay' });
+    this.tools = h('div', { class: 'tools' });
+    this.stage = h('div', { class: 'stage', part: 'stage', role: 'group', tabindex: '0' },
+      h('div', { class: 'still' }, h('slot')), this.overlay, this.tools);
+    this.stripText = h('span', { class: 'msg' });
+    this.strip = h('div', { class: 'strip', role: 'status' }, this.stripText);
+    this.controlsEl = h('div', { class: 'controls', part: 'controls' });
+    this.panelEl = h('div', { class: 'panel', part: 'panel' });
+    this.live = h('div', { class: 'sr-only', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.wrap = h('div', { class: 'fig', part: 'figure', 'data-theme': 'light' }, this.stage, this.strip, this.controlsEl, this.panelEl, this.live);
+    this.shadow.append(style, this.wrap);
+    this.wrap.addEventListener('keydown', (e) => this.onKey(e));
+  }
+
+  // ── public API ────────────────────────────────────────────────────────────────────────────────────────────
+
+  /** The current state, frozen (angles in radians, vectors as [x, y, z]). */
+  get state(): AnyState {
+    return this.current;
+  }
+
+  /** 'waiting' (not near the viewport yet) | 'loading' | 'live' (3-D view drawn) | 'still' (picture + numbers) | 'error'. */
+  get status(): FigureStatus {
+    return this.statusValue;
+  }
+
+  /** Resolves once the figure shows either its live view or its still picture with numbers. */
+  get ready(): Promise<void> {
+    return this.readyPromise;
+  }
+
+  /** The figure's schema (field kinds, defaults, layout), or null for an unknown name. */
+  get schemaInfo(): Schema | null {
+    return this.schema;
+  }
+
+  /**
+   * Validated partial update. Values may be typed (radians, [x, y, z]) or strings as in attributes and hashes
+   * ("1 1 0", "1,1,0", "30deg", "0.5rad", "30" = degrees). A bad value is refused with a visible message; the last
+   * good state stays. Never throws.
+   */
+  setState(partial: unknown): boolean {
+    try {
+      return this.apply(partial, 'api');
+    } catch (error) {
+      this.showAlert(`Could not apply that state (${String((error as Error)?.message ?? error).slice(0, 120)}).`);
+      return false;
+    }
+  }
+
+  /** Client coordinates of a draggable handle's centre ('axis', …), or null when the 3-D view is not live. */
+  handlePosition(id: string): { x: number; y: number } | null {
+    return this.mounted?.handlePosition(id) ?? null;
+  }
+
+  // ── custom element lifecycle ─────────────────────────────────────────────────────────────────────────────
+
+  connectedCallback(): void {
+    this.connected = true;
+    if (!this.schema) this.init();
+    this.resolveTheme();
+    darkQuery?.addEventListener('change', this.onThemeChange);
+    this.themeObserver ??= new MutationObserver(this.onThemeChange);
+    this.themeObserver.observe(document.documentElement, { attributes: true, attributeFilter: ['class', 'style', 'data-theme'] });
+    if (this.schema) observeProximity(this, (near, visible) => this.onProximity(near, visible));
+  }
+
+  disconnectedCallback(): void {
+    this.connected = false;
+    unobserveProximity(this);
+    darkQuery?.removeEventListener('change', this.onThemeChange);
+    this.themeObserver?.disconnect();
+    this.stopPlaying();
+    this.unmountScene();
+    this.near = this.visible = false;
+  }
+
+  attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
+    if (name === 'name') {
+      if (this.schema && value !== this.schema.name) this.showAlert('A figure cannot change its name once shown; ignoring the new name.');
+      return;
+    }
+    if (name === 'theme') {
+      if (this.schema) this.resolveTheme();
+      return;
+    }
+    if (this.reflecting || value === null) return;
+    if (!this.schema) {
+      this.pendingAttrs.set(name, value);
+      return;
+    }
+    if (!(name in this.schema.fields)) return;
+    this.apply({ [name]: value }, 'attribute');
+  }
+
+  // ── state ────────────────────────────────────────────────────────────────────────────────────────────────
+
+  private init(): void {
+    const name = this.getAttribute('name');
+    if (!isFigureName(name)) {
+      this.setStatus('error');
+      this.setNotice(`Unknown figure ${quote(name ?? '')}: nothing to show.`);
+      return;
+    }
+    const schema = SCHEMAS[name];
+    this.schema = schema;
+    this.stage.style.setProperty('--aspect', schema.layout.aspect);
+    this.panelEl.style.setProperty('--panel-h', schema.layout.panelMinHeight);
+    this.stage.setAttribute('aria-label', `${schema.title}: 3-D view`);
+    this.current = schema.defaults;
+    // Attributes, one at a time, so one bad value does not lose the others.
+    const problems: string[] = [];
+    for (const key of Object.keys(schema.fields)) {
+      const text = this.getAttribute(key);
+      if (text === null) continue;
+      const r = applyPartial(schema, this.current, { [key]: text });
+      if (r.ok) this.current = r.value;
+      else problems.push(r.message);
+    }
+    this.pendingAttrs.clear();
+    if (this.current.playing === true && reducedMotion()) {
+      this.current = Object.freeze({ ...this.current, playing: false });
+      this.setHint('Autoplay is off because your system asks for reduced motion; press Play to start it.');
+    }
+    if (problems.length) this.showAlert(`Refused ${problems.join('; ')}. Showing the default instead.`);
+  }
+
+  /** The one path every change takes: validate, derive, update the panel and the scene, tell listeners. */
+  private apply(partial: unknown, source: Source): boolean {
+    const schema = this.schema;
+    if (!schema) {
+      this.showAlert('This figure has no valid name, so it has no state to set.');
+      return false;
+    }
+    const r = applyPartial(schema, this.current, partial);
+    if (!r.ok) {
+      this.showAlert(`Refused: ${r.message}. Kept the last good state.`);
+      return false;
+    }
+    const next = r.value;
+    if (this.def) {
+      let derived: unknown;
+      try {
+        derived = this.def.derive(next);
+      } catch (error) {
+        this.showAlert(`Refused: ${(error as Error).message}. Kept the last good state.`);
+        return false;
+      }
+      this.current = next;
+      this.derived = derived;
+      this.render();
+    } else {
+      this.current = next;
+    }
+    if (source !== 'init') this.clearAlert();
+    if ('playing' in next) this.syncPlaying();
+    this.dispatchEvent(new CustomEvent('change', { detail: next }));
+    this.scheduleAnnounce(source);
+    if (source !== 'attribute') this.scheduleReflect();
+    return true;
+  }
+
+  private render(): void {
+    this.panel?.update(this.current, this.derived);
+    this.mounted?.update(this.current, this.derived);
+  }
+
+  private scheduleReflect(): void {
+    clearTimeout(this.reflectTimer);
+    this.reflectTimer = window.setTimeout(() => this.reflectAttributes(), 300);
+  }
+
+  /** Attributes mirror the state (only fields that are set or differ from the default), without feeding back. */
+  private reflectAttributes(): void {
+    const schema = this.schema;
+    if (!schema) return;
+    this.reflecting = true;
+    try {
+      for (const [key, f] of Object.entries(schema.fields)) {
+        const value = this.current[key];
+        const attr = this.getAttribute(key);
+        if (attr === null && sameValue(value, schema.defaults[key])) continue;
+        if (attr !== null) {
+          const parsed = parseField(key, f, attr);
+          if (parsed.ok && sameValue(parsed.value, value)) continue;
+        }
+        this.setAttribute(key, formatField(f, value));
+      }
+    } finally {
+      this.reflecting = false;
+    }
+  }
+
+  private scheduleAnnounce(source: Source): void {
+    if (!this.def || source === 'tick' || source === 'init') return;
+    clearTimeout(this.liveTimer);
+    const delay = source === 'pointer' ? 700 : 250;
+    this.liveTimer = window.setTimeout(() => {
+      if (!this.def) return;
+      const text = this.def.describe(this.current, this.derived);
+      if (this.live.textContent !== text) this.live.textContent = text;
+    }, delay);
+  }
+
+  // ── messages ─────────────────────────────────────────────────────────────────────────────────────────────
+
+  private showAlert(text: string): void {
+    clearTimeout(this.alertTimer);
+    this.strip.className = 'strip alert';
+    this.strip.setAttribute('role', 'alert');
+    this.stripText.textContent = text;
+    this.strip.title = text;
+    this.alertTimer = window.setTimeout(() => this.clearAlert(), 15000);
+  }
+
+  private clearAlert(): void {
+    if (!this.strip.classList.contains('alert')) return;
+    clearTimeout(this.alertTimer);
+    this.strip.setAttribute('role', 'status');
+    this.paintStrip();
+  }
+
+  private setNotice(text: string): void {
+    this.noticeText = text;
+    if (!this.strip.classList.contains('alert')) this.paintStrip();
+  }
+
+  private setHint(text: string): void {
+    this.hintText = text;
+    if (!this.strip.classList.contains('alert')) this.paintStrip();
+  }
+
+  private paintStrip(): void {
+    const text = this.noticeText || this.hintText;
+    this.strip.className = this.noticeText ? 'strip notice' : 'strip';
+    this.stripText.textContent = text;
+    this.strip.title = text;
+  }
+
+  private setStatus(s: FigureStatus): void {
+    this.statusValue = s;
+    this.stage.classList.toggle('live', s === 'live');
+    if (s === 'live' || s === 'still' || s === 'error') this.readyResolve?.();
+  }
+
+  // ── loading, proximity, the scene ────────────────────────────────────────────────────────────────────────
+
+  private onProximity(near: boolean, visible: boolean): void {
+    this.visible = visible;
+    if (near !== this.near) {
+      this.near = near;
+      if (near) void this.load();
+      else this.unmountScene();
+    }
+    this.syncPlaying();
+  }
+
+  private load(): Promise<void> {
+    if (this.loading) return this.loading.then(() => this.mountScene());
+    const schema = this.schema!;
+    const loader = FIGURE_MODULES[`../scenes/${schema.name}/figure.ts`];
+    if (!loader) {
+      this.setStatus('still');
+      this.setNotice('This figure’s interactive version is not built yet; the picture shows it.');
+      this.loading = Promise.resolve();
+      return this.loading;
+    }
+    this.setStatus('loading');
+    this.loading = loader()
+      .then((mod) => {
+        const def = mod.default;
+        this.def = def;
+        this.derived = def.derive(this.current);
+        this.panel = def.panel({
+          panel: this.panelEl,
+          controls: this.controlsEl,
+          getState: () => this.current,
+          setState: (p, source = 'control') => this.apply(p, source),
+          highlight: (key) => this.highlight(key),
+        });
+        if (def.handles?.length && !this.hintText) this.setHint(handleHint(def.handles));
+        this.panel.update(this.current, this.derived);
+        this.scheduleAnnounce('api');
+        this.syncPlaying();
+        return this.mountScene();
+      })
+      .catch((error: unknown) => {
+        this.setStatus('error');
+        this.setNotice(`This figure failed to load (${String((error as Error)?.message ?? error).slice(0, 160)}).`);
+      });
+    return this.loading;
+  }
+
+  private async mountScene(): Promise<void> {
+    const def = this.def;
+    if (!def || this.mounted || !this.near || !this.connected) return;
+    let runtime: typeof import('../scenes/runtime.ts');
+    try {
+      runtime = await loadRuntime();
+    } catch (error) {
+      this.setStatus('still');
+      this.setNotice(`The 3-D view could not load (${String((error as Error)?.message ?? error).slice(0, 120)}); the picture and the numbers still show the state.`);
+      return;
+    }
+    if (this.mounted || !this.near || !this.connected) return;
+    const host: SceneHost = {
+      stage: this.stage,
+      overlay: this.overlay,
+      tools: this.tools,
+      theme: this.themeName,
+      getState: () => this.current,
+      setState: (p, source = 'pointer') => this.apply(p, source),
+      highlight: (key) => this.highlight(key),
+      lost: () => {
+        this.unmountScene();
+        this.setStatus('still');
+        this.setNotice('The 3-D view paused: the browser reset the graphics context. Restoring it…');
+      },
+      restored: () => {
+        this.setNotice('');
+        void this.mountScene();
+      },
+    };
+    const result = runtime.mountScene(def, host);
+    if ('error' in result) {
+      this.setStatus('still');
+      this.setNotice(`No 3-D view: ${result.error} The picture and the numbers below still show the state.`);
+      return;
+    }
+    this.mounted = result;
+    this.mounted.update(this.current, this.derived);
+    if (this.lit) this.mounted.highlight(this.lit);
+    if (this.noticeText && this.statusValue !== 'error') this.setNotice('');
+    this.setStatus('live');
+  }
+
+  private unmountScene(): void {
+    if (!this.mounted) return;
+    this.mounted.dispose();
+    this.mounted = null;
+    if (this.statusValue === 'live') this.setStatus(this.def ? 'still' : 'waiting');
+  }
+
+  private highlight(key: string | null): void {
+    if (key === this.lit) return;
+    this.lit = key;
+    this.panel?.highlight?.(key);
+    this.mounted?.highlight(key);
+  }
+
+  // ── theme ────────────────────────────────────────────────────────────────────────────────────────────────
+
+  private onThemeChange = (): void => {
+    this.resolveTheme();
+  };
+
+  /** theme="light" | "dark" | "auto" (default): auto follows the host's color-scheme, else prefers-color-scheme. */
+  private resolveTheme(): void {
+    const attr = (this.getAttribute('theme') ?? 'auto').trim().toLowerCase();
+    let theme: ThemeName;
+    if (attr === 'light' || attr === 'dark') theme = attr;
+    else {
+      const scheme = this.parentElement ? getComputedStyle(this.parentElement).colorScheme : 'normal';
+      const words = scheme.split(/\s+/);
+      if (words.includes('dark') && !words.includes('light')) theme = 'dark';
+      else if (words.includes('light') && !words.includes('dark')) theme = 'light';
+      else theme = darkQuery?.matches ? 'dark' : 'light';
+    }
+    if (theme === this.themeName && this.wrap.dataset.theme === theme) return;
+    this.themeName = theme;
+    this.wrap.dataset.theme = theme;
+    if (this.mounted) {
+      this.unmountScene();
+      void this.mountScene();
+    }
+  }
+
+  // ── animation (state.playing) ────────────────────────────────────────────────────────────────────────────
+
+  private syncPlaying(): void {
+    const want = !!this.def?.tick && this.current.playing === true && this.visible && this.connected;
+    if (want && !this.playRaf) {
+      this.playLast = performance.now();
+      this.playRaf = requestAnimationFrame(this.playFrame);
+    } else if (!want) this.stopPlaying();
+  }
+
+  private stopPlaying(): void {
+    if (this.playRaf) cancelAnimationFrame(this.playRaf);
+    this.playRaf = 0;
+  }
+
+  private playFrame = (now: number): void => {
+    this.playRaf = 0;
+    const dt = Math.min(0.1, Math.max(0, (now - this.playLast) / 1000));
+    this.playLast = now;
+    const partial = this.def?.tick?.(this.current, dt);
+    if (partial) this.apply(partial, 'tick');
+    this.syncPlaying();
+  };
+
+  // ── keyboard ─────────────────────────────────────────────────────────────────────────────────────────────
+
+  private onKey(e: KeyboardEvent): void {
+    const def = this.def;
+    if (!def || e.ctrlKey || e.metaKey) return;
+    const target = e.composedPath()[0] as HTMLElement;
+    const inField = target instanceof HTMLInputElement || target?.getAttribute?.('role') === 'radio';
+    // + and − change the angle anywhere in the figure except inside a text/range field, which has its own keys.
+    if (def.angleField && !inField && (e.key === '+' || e.key === '=' || e.key === '-' || e.key === '−' || e.key === '_')) {
+      const f = this.schema!.fields[def.angleField];
+      if (f?.kind !== 'angle') return;
+      const sign = e.key === '+' || e.key === '=' ? 1 : -1;
+      const step = (e.altKey ? 1 : 5) * DEG * sign;
+      const lo = f.min ?? -2 * Math.PI;
+      const hi = f.max ?? 2 * Math.PI;
+      let a = (this.current[def.angleField] as number) + step;
+      if (a > hi + 1e-9) a -= hi - lo;
+      if (a < lo - 1e-9) a += hi - lo;
+      e.preventDefault();
+      this.apply({ [def.angleField]: a }, 'keyboard');
+      return;
+    }
+    const arrows = ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'PageUp', 'PageDown'];
+    if (!arrows.includes(e.key) || !def.handles?.length) return;
+    const handleId = target?.dataset?.handle;
+    const onStage = target === this.stage;
+    if (!handleId && !onStage) return;
+    const spec = def.handles.find((s) => s.id === handleId) ?? def.handles[0];
+    e.preventDefault();
+    this.nudgeHandle(spec, e.key, e.shiftKey);
+  }
+
+  /** Arrow keys: azimuth about y (←/→) and elevation (↑/↓) in 5° steps (Shift: 1°); PageUp/PageDown: length. */
+  private nudgeHandle(spec: HandleSpec, key: string, fine: boolean): void {
+    const v = this.current[spec.field] as Vec3Value;
+    const len = Math.hypot(v[0], v[1], v[2]);
+    if (!(len > 0)) return;
+    const [x, y, z] = [v[0] / len, v[1] / len, v[2] / len];
+    let el = Math.asin(Math.max(-1, Math.min(1, y)));
+    let az = Math.hypot(x, z) > 1e-9 ? Math.atan2(x, z) : (this.azimuthMemory.get(spec.id) ?? 0);
+    const step = (fine ? 1 : 5) * DEG;
+    let newLen = spec.kind === 'sphere' ? 1 : len; // a sphere handle keeps a unit vector in the state
+    if (key === 'ArrowLeft') az -= step;
+    else if (key === 'ArrowRight') az += step;
+    else if (key === 'ArrowUp') el = Math.min(Math.PI / 2, el + step);
+    else if (key === 'ArrowDown') el = Math.max(-Math.PI / 2, el - step);
+    else if (spec.kind === 'free' && key === 'PageUp') newLen = Math.min(spec.radius ?? 4, len * 1.1);
+    else if (spec.kind === 'free' && key === 'PageDown') newLen = Math.max(0.05, len / 1.1);
+    else return;
+    this.azimuthMemory.set(spec.id, az);
+    // Snap to the poles exactly (cos 90° is 6e-17 in floating point, which would not be the ±y special case).
+    const atPole = Math.abs(Math.abs(el) - Math.PI / 2) < 1e-9;
+    const c = atPole ? 0 : Math.cos(el);
+    const next: Vec3Value = [c * Math.sin(az) * newLen, (atPole ? Math.sign(el) : Math.sin(el)) * newLen, c * Math.cos(az) * newLen];
+    this.apply({ [spec.field]: next.map((n) => (Math.abs(n) < 1e-15 ? 0 : n)) }, 'keyboard');
+  }
+}
+
+function handleHint(handles: readonly HandleSpec[]): string {
+  const names = handles.map((s) => s.label.replace(/^Tip of /i, '')).join(' or ');
+  return `Drag the tip of ${names} (or focus it with Tab and use the arrow keys; Shift for fine steps). Drag elsewhere to turn the view.`;
+}
+
+function sameValue(a: unknown, b: unknown): boolean {
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) < 1e-9);
+  if (typeof a === 'number' && typeof b === 'number') return Math.abs(a - b) < 1e-9;
+  return a === b;
+}

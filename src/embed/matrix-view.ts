@@ -1,0 +1,99 @@
+// A live matrix: a bracketed grid of fixed-width cells built once; updates write textContent only (no re-typesetting).
+import { fmt, h } from './dom.ts';
+
+export interface MatrixViewOptions {
+  /** Caption before the matrix, e.g. a node reading "R(θ, v) =". */
+  caption?: Node | string;
+  /** Accessible name ("R of theta and v, 4 by 4"). */
+  label: string;
+  rows: number;
+  cols: number;
+  digits?: number;
+  /** Cell width in em (default 3.3): wide enough for "−0.00". */
+  cellWidth?: number;
+  /** Column heads shown under the matrix (e.g. ['t', 'u', 'v', '']), and the key each column lights. */
+  colKeys?: readonly (string | null)[];
+  rowKeys?: readonly (string | null)[];
+  /** Called with a key when the pointer enters a keyed column/row, with null when it leaves. */
+  onHover?: (key: string | null) => void;
+}
+
+export class MatrixView {
+  readonly el: HTMLElement;
+  private readonly cells: HTMLTableCellElement[] = [];
+  private readonly texts: string[] = [];
+  private readonly digits: number;
+  private readonly opts: MatrixViewOptions;
+  private readonly heads: HTMLElement[] = [];
+  private lit: string | null = null;
+
+  constructor(opts: MatrixViewOptions) {
+    this.opts = opts;
+    this.digits = opts.digits ?? 2;
+    const table = h('table', { class: 'matrix', 'aria-label': opts.label });
+    table.style.setProperty('--cell-w', `${opts.cellWidth ?? 3.3}em`);
+    const body = h('tbody');
+    for (let r = 0; r < opts.rows; r++) {
+      const tr = h('tr');
+      for (let c = 0; c < opts.cols; c++) {
+        const td = h('td', { 'data-r': r, 'data-c': c }, '');
+        const ck = opts.colKeys?.[c];
+        const rk = opts.rowKeys?.[r];
+        if (ck) td.dataset.ck = ck;
+        if (rk) td.dataset.rk = rk;
+        tr.append(td);
+        this.cells.push(td);
+        this.texts.push('');
+      }
+      body.append(tr);
+    }
+    table.append(body);
+    const stack = h('span', { class: 'matrix-stack' }, h('span', { class: 'bracket' }, table));
+    if (opts.colKeys?.some((k) => k)) {
+      const heads = h('span', { class: 'matrix-heads', 'aria-hidden': 'true' });
+      heads.style.setProperty('--cell-w', `${opts.cellWidth ?? 3.3}em`);
+      for (let c = 0; c < opts.cols; c++) {
+        const k = opts.colKeys[c];
+        const th = h('span', k ? { 'data-ck': k, class: `head key-${k}` } : { class: 'head' }, k ? h('b', {}, k) : '');
+        heads.append(th);
+        this.heads.push(th);
+      }
+      stack.append(heads);
+    }
+    this.el = h('div', { class: 'matrix-wrap' }, opts.caption ? h('span', { class: 'matrix-caption' }, opts.caption) : null, stack);
+    if (opts.onHover) {
+      const hover = opts.onHover;
+      stack.addEventListener('pointerover', (e) => {
+        const cell = (e.target as Element).closest('td') as HTMLElement | null;
+        const key = cell?.dataset.ck ?? cell?.dataset.rk ?? null;
+        if (key !== this.lit) hover(key);
+      });
+      stack.addEventListener('pointerleave', () => hover(null));
+    }
+  }
+
+  /** Writes the row-major values; only changed texts touch the DOM. */
+  update(values: ArrayLike<number>): void {
+    const n = this.cells.length;
+    for (let i = 0; i < n; i++) {
+      const s = fmt(values[i], this.digits);
+      if (s !== this.texts[i]) {
+        this.texts[i] = s;
+        this.cells[i].textContent = s;
+      }
+    }
+  }
+
+  /** Lights the cells of one column or row key (a hover elsewhere, e.g. on an arrow in the 3-D view). */
+  highlight(key: string | null): void {
+    if (key === this.lit) return;
+    this.lit = key;
+    for (const c of this.cells) c.classList.toggle('lit', key !== null && (c.dataset.ck === key || c.dataset.rk === key));
+    for (const th of this.heads) th.classList.toggle('lit', key !== null && th.dataset.ck === key);
+  }
+
+  /** Dims the whole matrix (a step not yet reached). */
+  setDim(dim: boolean): void {
+    this.el.classList.toggle('dim', dim);
+  }
+}

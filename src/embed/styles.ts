@@ -1,0 +1,93 @@
+// The figure's shadow-root styles: the host page's CSS does not reach in, and nothing here reaches out.
+import { PALETTES, type Palette } from './palette.ts';
+
+const vars = (p: Palette) =>
+  Object.entries(p)
+    .map(([k, v]) => `--${k}: ${v};`)
+    .join(' ');
+
+export const STYLES = `
+:host { display: block; margin: 1.5rem 0; font: 15px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; text-align: start; }
+:host([hidden]) { display: none; }
+* { box-sizing: border-box; }
+.fig { ${vars(PALETTES.light)} color-scheme: light; background: var(--bg); color: var(--fg);
+  border: 1px solid var(--border); border-radius: 8px; overflow: hidden; }
+.fig[data-theme="dark"] { ${vars(PALETTES.dark)} color-scheme: dark; }
+.stage { position: relative; width: 100%; aspect-ratio: var(--aspect, 4 / 3); background: var(--stage);
+  touch-action: pan-x pan-y pinch-zoom; user-select: none; -webkit-user-select: none; cursor: default; outline: none; }
+.stage:focus-visible { box-shadow: inset 0 0 0 3px var(--accent); }
+.stage.orbit-on { touch-action: none; cursor: move; }
+.still { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; }
+.still ::slotted(*) { display: none; }
+.still ::slotted(img) { display: block; width: 100%; height: 100%; object-fit: contain; }
+.stage.live .still { visibility: hidden; }
+.overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; overflow: hidden; }
+.label { position: absolute; left: 0; top: 0; white-space: nowrap; pointer-events: none; will-change: transform;
+  font: italic 700 15px/1 Georgia, "Times New Roman", serif; padding: 1px 3px; border-radius: 3px;
+  background: color-mix(in srgb, var(--stage) 78%, transparent); }
+.label[hidden] { display: none; }
+.label b { font-style: normal; }
+.label.lit { outline: 2px solid var(--highlight); }
+.handle { position: absolute; left: 0; top: 0; width: 44px; height: 44px; margin: -22px 0 0 -22px; border-radius: 50%;
+  pointer-events: auto; touch-action: none; cursor: grab; outline: none; will-change: transform; }
+.handle::after { content: ""; position: absolute; inset: 10px; border-radius: 50%; border: 2px dashed transparent; }
+.handle:hover::after { border-color: var(--muted); }
+.handle:focus-visible::after, .handle.dragging::after { border: 3px solid var(--accent); inset: 6px; }
+.handle.dragging { cursor: grabbing; }
+.handle[hidden] { display: none; }
+.tools { position: absolute; top: 6px; right: 6px; z-index: 3; display: flex; gap: 4px; }
+.tools button { font: 12px/1 system-ui, sans-serif; padding: 5px 8px; }
+.strip { min-height: 2.9em; max-height: 2.9em; overflow: hidden; padding: 0.3em 0.75rem; font-size: 0.85em; line-height: 1.15;
+  color: var(--muted); border-top: 1px solid var(--border); display: flex; align-items: center; gap: 0.5em; }
+.strip .msg { display: -webkit-box; -webkit-line-clamp: 2; -webkit-box-orient: vertical; overflow: hidden; }
+.strip.alert { color: var(--warn); font-weight: 600; }
+.strip.alert::before { content: "⚠"; font-size: 1.2em; }
+.strip.notice { color: var(--fg); }
+.controls { display: flex; flex-wrap: wrap; gap: 0.4rem 1rem; align-items: center; padding: 0.45rem 0.75rem;
+  min-height: 2.9rem; border-top: 1px solid var(--border); }
+.panel { padding: 0.5rem 0.75rem 0.75rem; min-height: var(--panel-h, 10rem); border-top: 1px solid var(--border);
+  font-variant-numeric: tabular-nums; overflow-x: auto; }
+button { font: inherit; font-size: 0.9em; color: var(--fg); background: var(--stage); border: 1px solid var(--border);
+  border-radius: 5px; padding: 0.3em 0.7em; cursor: pointer; min-height: 2em; }
+button:hover { border-color: var(--accent); }
+button:focus-visible, input:focus-visible { outline: 3px solid var(--accent); outline-offset: 1px; }
+button[aria-pressed="true"], button[aria-checked="true"] { background: var(--accent); color: var(--bg); border-color: var(--accent); }
+.toggle { min-width: 5.5em; }
+.segmented { display: inline-flex; gap: 0; }
+.segmented button { border-radius: 0; margin-left: -1px; }
+.segmented button:first-child { border-radius: 5px 0 0 5px; margin-left: 0; }
+.segmented button:last-child { border-radius: 0 5px 5px 0; }
+.slider { display: inline-flex; align-items: center; gap: 0.5em; }
+.slider input { width: 11rem; accent-color: var(--accent); }
+.readout { display: inline-block; min-width: 4.5em; text-align: end; font-variant-numeric: tabular-nums; }
+.m { font-family: Georgia, "Times New Roman", serif; font-style: italic; }
+.m b { font-style: normal; }
+.row { display: flex; flex-wrap: wrap; align-items: center; gap: 0.35rem 0.6rem; margin: 0.25rem 0; }
+.op { font-family: Georgia, serif; font-size: 1.1em; }
+.matrix-wrap { display: inline-flex; align-items: center; gap: 0.3em; }
+.matrix-caption { font-family: Georgia, "Times New Roman", serif; font-style: italic; white-space: nowrap; }
+.matrix-caption b { font-style: normal; }
+.matrix-stack { display: inline-flex; flex-direction: column; align-items: stretch; }
+.bracket { position: relative; display: inline-block; padding: 1px 5px; }
+.bracket::before, .bracket::after { content: ""; position: absolute; top: 0; bottom: 0; width: 5px; border: 1.5px solid var(--fg); }
+.bracket::before { left: 0; border-right: 0; }
+.bracket::after { right: 0; border-left: 0; }
+.matrix { border-collapse: collapse; table-layout: fixed; font-size: 0.82em; line-height: 1.3; }
+.matrix td { width: var(--cell-w, 3.3em); min-width: var(--cell-w, 3.3em); max-width: var(--cell-w, 3.3em); text-align: end;
+  padding: 0 0.25em; white-space: nowrap; border-radius: 2px; }
+.matrix td.lit, .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 45%, transparent); }
+.matrix-heads { display: flex; padding: 0 5px; font-size: 0.82em; }
+.matrix-heads .head { width: var(--cell-w, 3.3em); text-align: end; padding: 0 0.25em; font: italic 700 1em/1.2 Georgia, serif; }
+.matrix-heads b { font-style: normal; }
+.matrix-wrap.dim { opacity: 0.4; }
+.key-t { color: var(--t); } .key-u { color: var(--u); } .key-v { color: var(--v); }
+.key-x { color: var(--x); } .key-y { color: var(--y); } .key-z { color: var(--z); }
+.check { display: inline-flex; gap: 0.35em; align-items: baseline; white-space: nowrap; }
+.check .yes { color: var(--ok); font-weight: 700; }
+.check .no { color: var(--warn); font-weight: 700; }
+.cell { display: inline-block; text-align: end; font-variant-numeric: tabular-nums; }
+.badge { display: inline-block; padding: 0.05em 0.5em; border-radius: 1em; border: 1px solid var(--border); font-size: 0.85em; white-space: nowrap; }
+.badge.on { border-color: var(--warn); color: var(--warn); font-weight: 600; }
+.sr-only { position: absolute !important; width: 1px; height: 1px; padding: 0; margin: -1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; border: 0; }
+@media (prefers-reduced-motion: reduce) { * { transition: none !important; animation: none !important; } }
+`;
