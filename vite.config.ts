@@ -2,12 +2,15 @@
 // Pages live in src/pages (the project's top level is fixed); the site works from any sub-path (base './').
 import { defineConfig } from 'vite';
 import { resolve } from 'node:path';
+import { chapterPlugin } from './src/content/vite-plugin.ts';
 
 const root = resolve(import.meta.dirname, 'src/pages');
 
 export default defineConfig({
   root,
   base: './',
+  // The chapter page's content: chapters/*.md rendered at build time (and on every change in dev).
+  plugins: [chapterPlugin({ dir: resolve(import.meta.dirname, 'chapters') })],
   publicDir: resolve(import.meta.dirname, 'public'),
   build: {
     outDir: resolve(import.meta.dirname, 'dist'),
@@ -29,7 +32,7 @@ export default defineConfig({
     projects: [
       {
         extends: true,
-        test: { name: 'node', include: ['tests/math/**/*.test.ts', 'tests/content/**/*.test.ts', 'tests/tools/**/*.test.ts'], environment: 'node', root: import.meta.dirname },
+        test: { name: 'node', include: ['tests/math/**/*.test.ts', 'tests/content/**/*.test.ts', 'tests/tools/**/*.test.ts', 'tests/embed/**/*.test.ts'], environment: 'node', root: import.meta.dirname },
       },
       {
         extends: true,

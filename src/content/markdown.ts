@@ -1,7 +1,7 @@
 // The chapter's markdown-it: TeX math, numbered equations, @eq/@sec references, ::: directives, ids, step cards, try-links.
 // Parsing records what it finds into `env.ctx`; rendering (after every file is parsed) resolves references against it.
-import MarkdownIt from 'markdown-it';
-import type { StateBlock, StateCore, StateInline, Token } from 'markdown-it';
+import markdownIt from 'markdown-it';
+import type { Env as MarkdownEnv, MarkdownIt, MarkdownItOptions, Renderer, StateBlock, StateCore, StateInline, Token } from 'markdown-it';
 import { FIGURE_NAMES } from '../embed/figure-names.ts';
 import { escapeHtml, renderTex, texToPlain } from './math.ts';
 
@@ -55,12 +55,11 @@ export interface Ctx {
   sectionOpen: boolean;
 }
 
-export interface Env {
+export interface Env extends MarkdownEnv {
   ctx: Ctx;
   file: string;
   /** 0-based line of the inline token being parsed (set by our core 'inline' rule). */
   inlineLine?: number;
-  [key: string]: unknown;
 }
 
 export function newCtx(): Ctx {
@@ -69,6 +68,11 @@ export function newCtx(): Ctx {
     pageLinks: [], ids: new Map(), words: 0, errors: [], warnings: [], sectionOpen: false,
   };
 }
+
+/** Our tokens' meta: a loose bag of what the rules above attach (markdown-it types it as unknown). */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+type Meta = Record<string, any>;
+const metaOf = (t: Token | undefined): Meta => (t?.meta ?? {}) as Meta;
 
 const at = (env: Env, line: number) => `${env.file}:${line}`;
 const fail = (env: Env, line: number, message: string) => env.ctx.errors.push(`${at(env, line)}: ${message}`);
@@ -106,7 +110,7 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
   if (state.sCount[startLine] - state.blkIndent >= 4) return false;
   const first = lineText(state, startLine);
   if (!first.startsWith('$$')) return false;
-  const env = state.env as Env;
+  const env = state.env as unknown as Env;
   const texLines: string[] = [];
   let closeLine = -1;
   let label: string | undefined;
@@ -131,11 +135,18 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
       texLines.push(text);
     }
   }
-  if (closeLine < 0) {
-    if (!silent) fail(env, startLine + 1, 'display math opened with $$ is never closed');
-    return false;
-  }
   if (silent) return true;
+  if (closeLine < 0) {
+    // Report once and take the rest of the block as (broken) math, rather than a cascade of inline errors.
+    fail(env, startLine + 1, 'display math opened with $$ is never closed');
+    let end = startLine + 1;
+    while (end < endLine && !(state.sCount[end] < state.blkIndent && !state.isEmpty(end))) end++;
+    const token = state.push('math_broken', 'div', 0);
+    token.content = state.getLines(startLine, end, state.blkIndent, false);
+    token.map = [startLine, end];
+    state.line = end;
+    return true;
+  }
 
   const token = state.push('math_block', 'div', 0);
   token.content = texLines.join('\n');
@@ -148,7 +159,7 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
       const number = `${Number(m[1])}.${Number(m[2])}`;
       const info: EquationInfo = { number, id: `eq-${number}`, file: env.file, line: closeLine + 1 };
       env.ctx.equations.push(info);
-      token.meta.equation = info;
+      metaOf(token).equation = info;
     }
   }
   if (token.content.trim() === '') fail(env, startLine + 1, 'empty display math');
@@ -160,7 +171,7 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
 // Inline math `$…$` (pandoc's rule: no space after the opening $, none before the closing one, no digit after it).
 
 function inlineLine(state: StateInline, pos: number): number {
-  const env = state.env as Env;
+  const env = state.env as unknown as Env;
   const nl = (state.src.slice(0, pos).match(/\n/g) ?? []).length;
   return (env.inlineLine ?? 0) + nl + 1;
 }
@@ -169,7 +180,7 @@ function mathInline(state: StateInline, silent: boolean): boolean {
   const src = state.src;
   const start = state.pos;
   if (src.charCodeAt(start) !== 0x24 /* $ */) return false;
-  const env = state.env as Env;
+  const env = state.env as unknown as Env;
   if (src.charCodeAt(start + 1) === 0x24) {
     if (!silent) fail(env, inlineLine(state, start), 'display math ($$) must stand on lines of its own');
     return false;
@@ -216,7 +227,7 @@ function xref(state: StateInline, silent: boolean): boolean {
   const m = XREF.exec(src);
   if (!m) {
     if (/^@(eq|sec)-/.test(src.slice(start)) && !silent) {
-      fail(state.env as Env, inlineLine(state, start), `malformed reference "${src.slice(start).split(/[\s,;)]/)[0]}": write @eq-6.N or @sec-6.N`);
+      fail(state.env as unknown as Env, inlineLine(state, start), `malformed reference "${src.slice(start).split(/[\s,;)]/)[0]}": write @eq-6.N or @sec-6.N`);
     }
     return false;
   }
@@ -239,7 +250,7 @@ function container(state: StateBlock, startLine: number, endLine: number, silent
   if (state.sCount[startLine] - state.blkIndent >= 4) return false;
   const first = lineText(state, startLine);
   if (!first.startsWith(':::')) return false;
-  const env = state.env as Env;
+  const env = state.env as unknown as Env;
   const open = OPEN.exec(first);
   if (!open) {
     if (SHUT.test(first) && !silent) fail(env, startLine + 1, 'a closing ::: with no directive open');
@@ -318,11 +329,11 @@ function checkFigure(env: Env, name: string, line: number, meta: Record<string, 
 
 /** The stock 'inline' core rule, plus the line number each inline rule needs for its messages. */
 function coreInline(state: StateCore): void {
-  const env = state.env as Env;
+  const env = state.env as unknown as Env;
   for (const token of state.tokens) {
     if (token.type !== 'inline') continue;
     env.inlineLine = token.map?.[0] ?? env.inlineLine;
-    state.md.inline.parse(token.content, state.md, env, token.children ?? (token.children = []));
+    state.md.inline.parse(token.content, state.md, state.env, token.children ?? (token.children = []));
   }
   env.inlineLine = undefined;
 }
@@ -338,7 +349,7 @@ function plainOf(content: string): string {
 }
 
 function coreHeadings(state: StateCore): void {
-  const env = state.env as Env;
+  const env = state.env as unknown as Env;
   const { ctx } = env;
   const tokens = state.tokens;
   let depth = 0; // inside a directive
@@ -403,7 +414,7 @@ function linkLine(inline: Token, href: string): number {
 
 /** After inline parsing: words, figure captions, step lists, try-links and in-page links. */
 function coreWalk(state: StateCore): void {
-  const env = state.env as Env;
+  const env = state.env as unknown as Env;
   const { ctx } = env;
   const tokens = state.tokens;
   const open: Token[] = []; // open directives
@@ -412,16 +423,16 @@ function coreWalk(state: StateCore): void {
     const t = tokens[i];
     if (t.type === 'container_open') {
       open.push(t);
-      if (t.meta.kind === 'figure') captionWords = [];
-      if (t.meta.kind === 'howto') markSteps(env, tokens, i);
+      if (metaOf(t).kind === 'figure') captionWords = [];
+      if (metaOf(t).kind === 'howto') markSteps(env, tokens, i);
       continue;
     }
     if (t.type === 'container_close') {
       const o = open.pop();
-      if (o?.meta.kind === 'figure' && captionWords) {
+      if (metaOf(o).kind === 'figure' && o && captionWords) {
         const caption = captionWords.join('').replace(/\s+/g, ' ').replace(/\s+([.,;:!?)])/g, '$1').trim();
-        if (caption === '') fail(env, o.meta.line, `figure "${o.meta.arg}" needs a caption`);
-        if (o.meta.figure) (o.meta.figure as FigureInfo).caption = caption;
+        if (caption === '') fail(env, metaOf(o).line, `figure "${metaOf(o).arg}" needs a caption`);
+        if (metaOf(o).figure) (metaOf(o).figure as FigureInfo).caption = caption;
         captionWords = null;
       }
       continue;
@@ -432,11 +443,11 @@ function coreWalk(state: StateCore): void {
       if (captionWords) {
         if (c.type === 'text' || c.type === 'code_inline') captionWords.push(c.content);
         else if (c.type === 'math_inline') captionWords.push(texToPlain(c.content));
-        else if (c.type === 'xref') captionWords.push(c.meta.kind === 'eq' ? `(${c.meta.number})` : `Section ${c.meta.number}`);
+        else if (c.type === 'xref') captionWords.push(metaOf(c).kind === 'eq' ? `(${metaOf(c).number})` : `Section ${metaOf(c).number}`);
         else if (c.type === 'softbreak' || c.type === 'hardbreak') captionWords.push(' ');
       }
       if (c.type !== 'link_open') continue;
-      const href = c.attrGet('href') ?? '';
+      const href = String(c.attrGet('href') ?? '');
       if (href.startsWith('#figure=')) {
         const params = new URLSearchParams(href.slice(1));
         const figure = params.get('figure') ?? '';
@@ -463,7 +474,7 @@ function markSteps(env: Env, tokens: Token[], openIndex: number): void {
     }
   }
   if (list < 0) {
-    fail(env, card.meta.line, '::: howto needs a numbered list of steps (1. … 2. …)');
+    fail(env, metaOf(card).line, '::: howto needs a numbered list of steps (1. … 2. …)');
     return;
   }
   tokens[list].attrJoin('class', 'steps');
@@ -471,12 +482,12 @@ function markSteps(env: Env, tokens: Token[], openIndex: number): void {
   for (let j = list + 1; j < tokens.length; j++) {
     const t = tokens[j];
     if (t.type === 'ordered_list_close' && t.level === level) break;
-    if (t.type === 'list_item_open' && t.level === level + 1) t.meta = { step: ++k, figure: card.meta.arg };
+    if (t.type === 'list_item_open' && t.level === level + 1) t.meta = { step: ++k, figure: metaOf(card).arg };
   }
-  card.meta.steps = k;
+  metaOf(card).steps = k;
   const headingIndex = tokens.slice(openIndex + 1, list).findIndex((t) => t.type === 'heading_open');
-  if (headingIndex >= 0) card.meta.headingToken = tokens[openIndex + 1 + headingIndex];
-  env.ctx.steps.push({ figure: card.meta.arg, count: k, file: env.file, line: card.meta.line });
+  if (headingIndex >= 0) metaOf(card).headingToken = tokens[openIndex + 1 + headingIndex];
+  env.ctx.steps.push({ figure: metaOf(card).arg, count: k, file: env.file, line: metaOf(card).line });
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -489,9 +500,9 @@ function renderMathBlock(tokens: Token[], idx: number, _o: unknown, envArg: unkn
   const env = envArg as Env;
   const t = tokens[idx];
   const r = renderTex(t.content, true);
-  if (r.error) fail(env, t.meta.line + r.error.lineOffset, r.error.message);
-  for (const w of r.warnings) env.ctx.warnings.push(`${at(env, t.meta.line)}: ${w}`);
-  const eq = t.meta.equation as EquationInfo | undefined;
+  if (r.error) fail(env, metaOf(t).line + r.error.lineOffset, r.error.message);
+  for (const w of r.warnings) env.ctx.warnings.push(`${at(env, metaOf(t).line)}: ${w}`);
+  const eq = metaOf(t).equation as EquationInfo | undefined;
   if (!eq) return `<div class="equation unnumbered"><div class="eq-body">${r.html}</div></div>\n`;
   return (
     `<div class="equation" id="${eq.id}"><div class="eq-body">${r.html}</div>` +
@@ -504,14 +515,14 @@ function renderMathInline(tokens: Token[], idx: number, _o: unknown, envArg: unk
   const env = envArg as Env;
   const t = tokens[idx];
   const r = renderTex(t.content, false);
-  if (r.error) fail(env, t.meta.line + r.error.lineOffset, r.error.message);
-  for (const w of r.warnings) env.ctx.warnings.push(`${at(env, t.meta.line)}: ${w}`);
+  if (r.error) fail(env, metaOf(t).line + r.error.lineOffset, r.error.message);
+  for (const w of r.warnings) env.ctx.warnings.push(`${at(env, metaOf(t).line)}: ${w}`);
   return r.html;
 }
 
 function renderXref(tokens: Token[], idx: number, _o: unknown, envArg: unknown): string {
   const env = envArg as Env;
-  const { kind, number, line, inLink } = tokens[idx].meta as { kind: 'eq' | 'sec'; number: string; line: number; inLink: boolean };
+  const { kind, number, line, inLink } = metaOf(tokens[idx]) as { kind: 'eq' | 'sec'; number: string; line: number; inLink: boolean };
   const id = `${kind}-${number}`;
   const text = kind === 'eq' ? `(${number})` : `Section ${number}`;
   const known = kind === 'eq' ? env.ctx.equations.some((e) => e.id === id) : env.ctx.sections.some((s) => s.id === id);
@@ -522,25 +533,25 @@ function renderXref(tokens: Token[], idx: number, _o: unknown, envArg: unknown):
   return inLink ? text : `<a class="xref" href="#${id}">${text}</a>`;
 }
 
-function headingOpen(tokens: Token[], idx: number, options: MarkdownIt.Options, envArg: unknown, self: MarkdownIt.Renderer): string {
+function headingOpen(tokens: Token[], idx: number, options: Required<MarkdownItOptions>, envArg: unknown, self: Renderer): string {
   const env = envArg as Env;
   const t = tokens[idx];
-  const section = t.meta?.section as SectionInfo | undefined;
+  const section = metaOf(t).section as SectionInfo | undefined;
   if (section) {
     const close = env.ctx.sectionOpen ? '</section>\n' : '';
     env.ctx.sectionOpen = true;
     return `${close}<section id="${section.id}">\n<h2><span class="sec-number">${section.number}</span> `;
   }
-  const heading = t.meta?.heading as HeadingInfo | undefined;
+  const heading = metaOf(t).heading as HeadingInfo | undefined;
   if (heading) t.attrSet('id', heading.id);
-  if (t.meta?.id) t.attrSet('id', t.meta.id);
+  if (metaOf(t).id) t.attrSet('id', metaOf(t).id);
   return self.renderToken(tokens, idx, options);
 }
 
-function headingClose(tokens: Token[], idx: number, options: MarkdownIt.Options, _env: unknown, self: MarkdownIt.Renderer): string {
+function headingClose(tokens: Token[], idx: number, options: Required<MarkdownItOptions>, _env: unknown, self: Renderer): string {
   const open = tokens[idx - 2];
-  const section = open?.meta?.section as SectionInfo | undefined;
-  const heading = open?.meta?.heading as HeadingInfo | undefined;
+  const section = metaOf(open).section as SectionInfo | undefined;
+  const heading = metaOf(open).heading as HeadingInfo | undefined;
   if (section) return ` <a class="anchor" href="#${section.id}" aria-label="Link to section ${section.number}"></a></h2>\n`;
   if (heading) return ` <a class="anchor" href="#${heading.id}" aria-label="Link to “${escapeHtml(heading.title)}”"></a>${self.renderToken(tokens, idx, options)}`;
   return self.renderToken(tokens, idx, options);
@@ -548,7 +559,7 @@ function headingClose(tokens: Token[], idx: number, options: MarkdownIt.Options,
 
 function containerOpen(tokens: Token[], idx: number, _o: unknown, envArg: unknown): string {
   const env = envArg as Env;
-  const meta = tokens[idx].meta;
+  const meta = metaOf(tokens[idx]);
   if (meta.kind === 'figure') {
     const f = meta.figure as FigureInfo | undefined;
     const name = escapeHtml(meta.arg);
@@ -567,7 +578,7 @@ function containerOpen(tokens: Token[], idx: number, _o: unknown, envArg: unknow
   }
   if (meta.kind === 'howto') {
     const name = escapeHtml(meta.arg);
-    const heading = (meta.headingToken as Token | undefined)?.meta?.heading as HeadingInfo | undefined;
+    const heading = metaOf(meta.headingToken as Token | undefined).heading as HeadingInfo | undefined;
     const label = heading ? ` aria-labelledby="${heading.id}"` : ' aria-label="How-to card"';
     return `<aside class="howto" data-figure="${name}"${label}>\n`;
   }
@@ -575,7 +586,7 @@ function containerOpen(tokens: Token[], idx: number, _o: unknown, envArg: unknow
 }
 
 function containerClose(tokens: Token[], idx: number): string {
-  const meta = tokens[idx].meta;
+  const meta = metaOf(tokens[idx]);
   if (meta.kind === 'figure') return '</figcaption></figure>\n';
   if (meta.kind === 'howto') {
     const name = escapeHtml(meta.arg);
@@ -587,24 +598,24 @@ function containerClose(tokens: Token[], idx: number): string {
   return meta.kind === 'erratum' ? '</aside>\n' : '</div>\n';
 }
 
-function listItemOpen(tokens: Token[], idx: number, options: MarkdownIt.Options, _env: unknown, self: MarkdownIt.Renderer): string {
-  const meta = tokens[idx].meta as { step?: number; figure?: string } | null;
-  if (!meta?.step) return self.renderToken(tokens, idx, options);
+function listItemOpen(tokens: Token[], idx: number, options: Required<MarkdownItOptions>, _env: unknown, self: Renderer): string {
+  const meta = metaOf(tokens[idx]) as { step?: number; figure?: string };
+  if (!meta.step) return self.renderToken(tokens, idx, options);
   const id = `step-${escapeHtml(meta.figure ?? '')}-${meta.step}`;
   return (
-    `<li class="step-item"><button type="button" class="step" data-step="${meta.step}" aria-pressed="false" aria-describedby="${id}">` +
+    `<li class="step-item"><button type="button" class="step" data-step="${meta.step}" aria-pressed="false" aria-describedby="${id}" disabled>` +
     `<span class="visually-hidden">Step </span>${meta.step}</button><div class="step-body" id="${id}">`
   );
 }
 
-function listItemClose(tokens: Token[], idx: number, options: MarkdownIt.Options, _env: unknown, self: MarkdownIt.Renderer): string {
-  // Find the matching open item to know whether it was a step.
+function listItemClose(tokens: Token[], idx: number, options: Required<MarkdownItOptions>, _env: unknown, self: Renderer): string {
+  // Find the matching open item to know whether it was a step. (Step buttons start disabled: the page script enables them.)
   let depth = 0;
   for (let j = idx - 1; j >= 0; j--) {
     const t = tokens[j];
     if (t.type === 'list_item_close') depth++;
     if (t.type === 'list_item_open') {
-      if (depth === 0) return t.meta?.step ? '</div></li>\n' : self.renderToken(tokens, idx, options);
+      if (depth === 0) return metaOf(t).step ? '</div></li>\n' : self.renderToken(tokens, idx, options);
       depth--;
     }
   }
@@ -612,7 +623,7 @@ function listItemClose(tokens: Token[], idx: number, options: MarkdownIt.Options
 }
 
 export function createMarkdown(): MarkdownIt {
-  const md = new MarkdownIt('commonmark', { html: false, linkify: false, typographer: false });
+  const md = markdownIt('commonmark', { html: false, linkify: false, typographer: false });
   md.enable('table');
   const alt = { alt: ['paragraph', 'reference', 'blockquote', 'list'] };
   md.block.ruler.before('fence', 'math_block', mathBlock, alt);
@@ -626,6 +637,7 @@ export function createMarkdown(): MarkdownIt {
   const r = md.renderer.rules;
   r.math_block = renderMathBlock;
   r.math_inline = renderMathInline;
+  r.math_broken = (tokens, idx) => `<div class="katex-error">${escapeHtml(tokens[idx].content)}</div>\n`;
   r.xref = renderXref;
   r.heading_open = headingOpen;
   r.heading_close = headingClose;

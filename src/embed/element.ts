@@ -35,6 +35,7 @@ export class TgFigure extends HTMLElement {
   private readonly stripText: HTMLElement;
   private readonly controlsEl: HTMLElement;
   private readonly panelEl: HTMLElement;
+  private readonly below: HTMLElement;
   private readonly live: HTMLElement;
 
   private schema: Schema | null = null;
@@ -79,7 +80,8 @@ export class TgFigure extends HTMLElement {
     this.controlsEl = h('div', { class: 'controls', part: 'controls' });
     this.panelEl = h('div', { class: 'panel', part: 'panel' });
     this.live = h('div', { class: 'sr-only', 'aria-live': 'polite', 'aria-atomic': 'true' });
-    this.wrap = h('div', { class: 'fig', part: 'figure', 'data-theme': 'light' }, this.stage, this.strip, this.controlsEl, this.panelEl, this.live);
+    this.below = h('div', { class: 'below' }, this.controlsEl, this.panelEl);
+    this.wrap = h('div', { class: 'fig', part: 'figure', 'data-theme': 'light' }, this.stage, this.strip, this.below, this.live);
     this.shadow.append(style, this.wrap);
     this.wrap.addEventListener('keydown', (e) => this.onKey(e));
   }
@@ -99,6 +101,11 @@ export class TgFigure extends HTMLElement {
   /** Resolves once the figure shows either its live view or its still picture with numbers. */
   get ready(): Promise<void> {
     return this.readyPromise;
+  }
+
+  /** True when the figure has an interactive module (false: it shows its still picture only, and says so). */
+  get built(): boolean {
+    return !!this.schema && `../scenes/${this.schema.name}/figure.ts` in FIGURE_MODULES;
   }
 
   /** The figure's schema (field kinds, defaults, layout), or null for an unknown name. */
@@ -177,8 +184,10 @@ export class TgFigure extends HTMLElement {
     const schema = SCHEMAS[name];
     this.schema = schema;
     this.stage.style.setProperty('--aspect', schema.layout.aspect);
-    this.panelEl.style.setProperty('--panel-h', schema.layout.panelMinHeight);
+    this.below.style.setProperty('--reserve', schema.layout.reserve);
+    this.below.style.setProperty('--reserve-narrow', schema.layout.reserveNarrow);
     this.stage.setAttribute('aria-label', `${schema.title}: 3-D view`);
+    this.addOwnStill(schema);
     this.current = schema.defaults;
     // Attributes, one at a time, so one bad value does not lose the others.
     const problems: string[] = [];
@@ -195,6 +204,19 @@ export class TgFigure extends HTMLElement {
       this.setHint('Autoplay is off because your system asks for reduced motion; press Play to start it.');
     }
     if (problems.length) this.showAlert(`Refused ${problems.join('; ')}. Showing the default instead.`);
+  }
+
+  /**
+   * Pages that put no `<img class="tg-still">` inside the element (script-tag embeds) get the figure's still from
+   * the site's stills/ folder, found next to this script (assets/ and embed/ are both one level below the site).
+   */
+  private addOwnStill(schema: Schema): void {
+    if (this.querySelector(':scope > img.tg-still')) return;
+    const here = import.meta.url;
+    const src = import.meta.env.DEV ? `/stills/${schema.name}.png` : new URL(`../stills/${schema.name}.png`, here).href;
+    const img = h('img', { class: 'own-still', src, alt: `${schema.title} (a still picture of the figure)`, decoding: 'async' });
+    img.addEventListener('error', () => img.remove(), { once: true });
+    this.stage.querySelector('.still')!.append(img);
   }
 
   /** The one path every change takes: validate, derive, update the panel and the scene, tell listeners. */
@@ -530,8 +552,8 @@ export class TgFigure extends HTMLElement {
 }
 
 function handleHint(handles: readonly HandleSpec[]): string {
-  const names = handles.map((s) => s.label.replace(/^Tip of /i, '')).join(' or ');
-  return `Drag the tip of ${names} (or focus it with Tab and use the arrow keys; Shift for fine steps). Drag elsewhere to turn the view.`;
+  const names = handles.map((s) => s.label.replace(/^Tip of (the )?(axis )?/i, '')).join(' or ');
+  return `Drag the tip of ${names}, or Tab to it and use the arrow keys (Shift: fine steps). Drag elsewhere to turn the view.`;
 }
 
 function sameValue(a: unknown, b: unknown): boolean {

@@ -9,7 +9,7 @@ export interface MatrixViewOptions {
   rows: number;
   cols: number;
   digits?: number;
-  /** Cell width in em (default 3.3): wide enough for "−0.00". */
+  /** Cell width in em of the matrix font (default: the theme's, 3.3 wide / 3 narrow): wide enough for "−0.00". */
   cellWidth?: number;
   /** Column heads shown under the matrix (e.g. ['t', 'u', 'v', '']), and the key each column lights. */
   colKeys?: readonly (string | null)[];
@@ -31,7 +31,7 @@ export class MatrixView {
     this.opts = opts;
     this.digits = opts.digits ?? 2;
     const table = h('table', { class: 'matrix', 'aria-label': opts.label });
-    table.style.setProperty('--cell-w', `${opts.cellWidth ?? 3.3}em`);
+    if (opts.cellWidth) table.style.setProperty('--cell-w', `${opts.cellWidth}em`);
     const body = h('tbody');
     for (let r = 0; r < opts.rows; r++) {
       const tr = h('tr');
@@ -51,7 +51,7 @@ export class MatrixView {
     const stack = h('span', { class: 'matrix-stack' }, h('span', { class: 'bracket' }, table));
     if (opts.colKeys?.some((k) => k)) {
       const heads = h('span', { class: 'matrix-heads', 'aria-hidden': 'true' });
-      heads.style.setProperty('--cell-w', `${opts.cellWidth ?? 3.3}em`);
+      if (opts.cellWidth) heads.style.setProperty('--cell-w', `${opts.cellWidth}em`);
       for (let c = 0; c < opts.cols; c++) {
         const k = opts.colKeys[c];
         const th = h('span', k ? { 'data-ck': k, class: `head key-${k}` } : { class: 'head' }, k ? h('b', {}, k) : '');

@@ -55,8 +55,13 @@ export type StateOf<F extends Fields> = { readonly [K in keyof F]: ValueOf<F[K]>
 export interface FigureLayout {
   /** CSS aspect-ratio of the 3-D view box, e.g. '4 / 3'. */
   readonly aspect: string;
-  /** CSS min-height reserved for the numbers panel, e.g. '15rem', so nothing shifts when it fills in. */
-  readonly panelMinHeight: string;
+  /**
+   * CSS min-height reserved for the controls + numbers panel together (em of the figure's 15 px font), so nothing
+   * below the figure moves when they fill in. `reserve` is for a figure at least 560 px wide, `reserveNarrow` for
+   * narrower ones (the chapter's side column, phones), where matrices wrap two to a row.
+   */
+  readonly reserve: string;
+  readonly reserveNarrow: string;
 }
 
 export interface Schema<F extends Fields = Fields> {

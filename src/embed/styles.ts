@@ -11,7 +11,7 @@ export const STYLES = `
 :host([hidden]) { display: none; }
 * { box-sizing: border-box; }
 .fig { ${vars(PALETTES.light)} color-scheme: light; background: var(--bg); color: var(--fg);
-  border: 1px solid var(--border); border-radius: 8px; overflow: hidden; }
+  border: 1px solid var(--border); border-radius: 8px; overflow: hidden; container: fig / inline-size; --cell-w: 3.3em; }
 .fig[data-theme="dark"] { ${vars(PALETTES.dark)} color-scheme: dark; }
 .stage { position: relative; width: 100%; aspect-ratio: var(--aspect, 4 / 3); background: var(--stage);
   touch-action: pan-x pan-y pinch-zoom; user-select: none; -webkit-user-select: none; cursor: default; outline: none; }
@@ -19,7 +19,7 @@ export const STYLES = `
 .stage.orbit-on { touch-action: none; cursor: move; }
 .still { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; }
 .still ::slotted(*) { display: none; }
-.still ::slotted(img) { display: block; width: 100%; height: 100%; object-fit: contain; }
+.still ::slotted(img), .still .own-still { display: block; width: 100%; height: 100%; object-fit: contain; }
 .stage.live .still { visibility: hidden; }
 .overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; overflow: hidden; }
 .label { position: absolute; left: 0; top: 0; white-space: nowrap; pointer-events: none; will-change: transform;
@@ -43,23 +43,23 @@ export const STYLES = `
 .strip.alert { color: var(--warn); font-weight: 600; }
 .strip.alert::before { content: "⚠"; font-size: 1.2em; }
 .strip.notice { color: var(--fg); }
-.controls { display: flex; flex-wrap: wrap; gap: 0.4rem 1rem; align-items: center; padding: 0.45rem 0.75rem;
-  min-height: 2.9rem; border-top: 1px solid var(--border); }
-.panel { padding: 0.5rem 0.75rem 0.75rem; min-height: var(--panel-h, 10rem); border-top: 1px solid var(--border);
-  font-variant-numeric: tabular-nums; overflow-x: auto; }
-button { font: inherit; font-size: 0.9em; color: var(--fg); background: var(--stage); border: 1px solid var(--border);
+.below { min-height: var(--reserve, 12em); border-top: 1px solid var(--border); }
+.controls { display: flex; flex-wrap: wrap; gap: 0.4em 0.9em; align-items: center; padding: 0.45em 0.75em; min-height: 2.9em; }
+.panel { padding: 0.5em 0.75em 0.75em; border-top: 1px solid var(--border); font-variant-numeric: tabular-nums; overflow-x: auto; }
+.panel:empty, .controls:empty { display: none; }
+button { font: inherit; font-size: 0.9em; white-space: nowrap; color: var(--fg); background: var(--stage); border: 1px solid var(--border);
   border-radius: 5px; padding: 0.3em 0.7em; cursor: pointer; min-height: 2em; }
 button:hover { border-color: var(--accent); }
 button:focus-visible, input:focus-visible { outline: 3px solid var(--accent); outline-offset: 1px; }
 button[aria-pressed="true"], button[aria-checked="true"] { background: var(--accent); color: var(--bg); border-color: var(--accent); }
 .toggle { min-width: 5.5em; }
-.segmented { display: inline-flex; gap: 0; }
+.segmented { display: inline-flex; flex-wrap: wrap; gap: 0; row-gap: 3px; }
 .segmented button { border-radius: 0; margin-left: -1px; }
 .segmented button:first-child { border-radius: 5px 0 0 5px; margin-left: 0; }
 .segmented button:last-child { border-radius: 0 5px 5px 0; }
 .slider { display: inline-flex; align-items: center; gap: 0.5em; }
-.slider input { width: 11rem; accent-color: var(--accent); }
-.readout { display: inline-block; min-width: 4.5em; text-align: end; font-variant-numeric: tabular-nums; }
+.slider input { width: 10em; accent-color: var(--accent); }
+.readout { display: inline-block; min-width: 3.2em; text-align: end; font-variant-numeric: tabular-nums; }
 .m { font-family: Georgia, "Times New Roman", serif; font-style: italic; }
 .m b { font-style: normal; }
 .row { display: flex; flex-wrap: wrap; align-items: center; gap: 0.35rem 0.6rem; margin: 0.25rem 0; }
@@ -85,9 +85,22 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .check { display: inline-flex; gap: 0.35em; align-items: baseline; white-space: nowrap; }
 .check .yes { color: var(--ok); font-weight: 700; }
 .check .no { color: var(--warn); font-weight: 700; }
-.cell { display: inline-block; text-align: end; font-variant-numeric: tabular-nums; }
+.cell { display: inline-block; text-align: start; font-variant-numeric: tabular-nums; }
 .badge { display: inline-block; padding: 0.05em 0.5em; border-radius: 1em; border: 1px solid var(--border); font-size: 0.85em; white-space: nowrap; }
 .badge.on { border-color: var(--warn); color: var(--warn); font-weight: 600; }
 .sr-only { position: absolute !important; width: 1px; height: 1px; padding: 0; margin: -1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; border: 0; }
+@container fig (min-width: 560px) {
+  .eq > :first-child { flex-basis: 100%; }
+}
+@container fig (max-width: 559px) {
+  .below { min-height: var(--reserve-narrow, 18em); }
+  .fig { --cell-w: 3em; }
+  .row { gap: 0.3em 0.5em; }
+  .matrix-wrap { flex-direction: column; align-items: flex-start; gap: 0; }
+  .matrix, .matrix-heads { font-size: 0.74em; }
+  .matrix td, .matrix-heads .head { padding: 0 0.15em; }
+  .slider input { width: 7em; }
+  .strip { font-size: 0.8em; }
+}
 @media (prefers-reduced-motion: reduce) { * { transition: none !important; animation: none !important; } }
 `;

@@ -4,6 +4,7 @@ import type { Mat4, Vec3 } from './types.ts';
 import { rotationZ } from './axis-rotations.ts';
 import { orthonormalFrame } from './frame.ts';
 import { multiply, transpose4 } from './mat4.ts';
+import { rotationEntries } from './rodrigues.ts';
 import { unitAxis } from './vec3.ts';
 
 const FRAME_TOL = 1e-9;
@@ -42,6 +43,7 @@ export function frameMatrix(t: Vec3, u: Vec3, v: Vec3): Mat4 {
  * @equation 6.63
  */
 export function alignToZAlgebraic(v: Vec3): Mat4 {
+  unitAxis('alignToZAlgebraic', 'axis v', v);
   const f = orthonormalFrame(v);
   const { t, u } = f;
   const w = f.v;
@@ -70,7 +72,9 @@ export function rotationAboutAxisByFrames(theta: number, v: Vec3): Mat4 {
  *   R R(θ, z) Rᵀ = cos θ (t tᵀ + u uᵀ) + sin θ (u tᵀ − t uᵀ) + v̂ v̂ᵀ = cos θ I + sin θ 𝕏_v̂ + (1 − cos θ) v̂ v̂ᵀ
  * (Rodrigues' formula; t tᵀ + u uᵀ + v̂ v̂ᵀ = I and u tᵀ − t uᵀ = 𝕏_v̂ for a right-handed frame), so no frame is
  * needed. Tests prove it equal to `rotationAboutAxisByFrames` and to the geometric way.
- * v need not be unit: it is unitized without overflow or underflow (|v| from 1e-300 to 1e300).
+ * v need not be unit: it is unitized without overflow or underflow (|v| from 1e-300 to 1e300), and the
+ * formula is evaluated for the exactly unit axis (compensating the rounded unit vector's length), so
+ * max |QᵀQ − I| and |det Q − 1| stay near 5e-16.
  * Throws a RangeError for a zero, NaN or infinite axis or a non-finite angle.
  * @equation 6.52
  * @equation 6.64
@@ -78,15 +82,6 @@ export function rotationAboutAxisByFrames(theta: number, v: Vec3): Mat4 {
 export function rotationAboutAxis(theta: number, v: Vec3): Mat4 {
   if (typeof theta !== 'number' || !Number.isFinite(theta)) checkNumber('rotationAboutAxis', 'angle θ', theta);
   const w = unitAxis('rotationAboutAxis', 'axis v', v);
-  const x = w[0], y = w[1], z = w[2];
-  const c = Math.cos(theta), s = Math.sin(theta), k = 1 - c;
-  const kx = k * x, ky = k * y, kz = k * z;
-  const sx = s * x, sy = s * y, sz = s * z;
-  const kxy = kx * y, kxz = kx * z, kyz = ky * z;
-  return [
-    c + kx * x, kxy - sz, kxz + sy, 0,
-    kxy + sz, c + ky * y, kyz - sx, 0,
-    kxz - sy, kyz + sx, c + kz * z, 0,
-    0, 0, 0, 1,
-  ];
+  const q = rotationEntries(Math.cos(theta), Math.sin(theta), w[0], w[1], w[2]);
+  return [q[0], q[1], q[2], 0, q[3], q[4], q[5], 0, q[6], q[7], q[8], 0, 0, 0, 0, 1];
 }

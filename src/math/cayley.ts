@@ -2,7 +2,8 @@
 import { checkMat3, checkNumber, checkVec3, fail } from './errors.ts';
 import type { Mat3, Vec3 } from './types.ts';
 import { rotationError } from './rotation-properties.ts';
-import { safeNorm } from './vec3.ts';
+import { rotationEntries } from './rodrigues.ts';
+import { safeNorm, unitAxis } from './vec3.ts';
 
 /**
  * Q(θ, v) = (I + 𝕏_v)(I − 𝕏_v)⁻¹ (6.49), 𝕏_v the cross-product matrix of (6.48): the rotation about v̂ = v/‖v‖,
@@ -10,7 +11,7 @@ import { safeNorm } from './vec3.ts';
  * Any finite v, including 0 (→ I). The inverse (I − 𝕏_v)⁻¹ always exists (det(I − 𝕏_v) = 1 + v·v).
  *
  * Evaluated in the equivalent closed form Q = I + 2(𝕏_v + 𝕏_v²)/(1 + v·v) = cos θ I + sin θ 𝕏_v̂ + (1 − cos θ) v̂v̂ᵀ
- * with sin θ = 2‖v‖/(1 + ‖v‖²) and 1 − cos θ = 2‖v‖²/(1 + ‖v‖²) computed without overflow, so ‖v‖ up to 1e300
+ * with sin θ = 2‖v‖/(1 + ‖v‖²) and cos θ = (1 − ‖v‖²)/(1 + ‖v‖²) computed without overflow, so ‖v‖ up to 1e300
  * (θ → 180°) and down to 1e-300 stay accurate; the tests check it against the literal product and inverse.
  * @equation 6.49
  */
@@ -18,24 +19,19 @@ export function cayley(v: Vec3): Mat3 {
   checkVec3('cayley', 'v', v);
   const n = safeNorm(v[0], v[1], v[2]);
   if (n === 0) return [1, 0, 0, 0, 1, 0, 0, 0, 1];
-  const x = v[0] / n, y = v[1] / n, z = v[2] / n;
-  let s: number, k: number;
+  const w = unitAxis('cayley', 'v', v);
+  let sin: number, cos: number;
   if (n <= 1) {
     const n2 = n * n, d = 1 + n2;
-    s = (2 * n) / d;
-    k = (2 * n2) / d;
+    sin = (2 * n) / d;
+    cos = (1 - n2) / d;
   } else {
     const r = 1 / n; // 1/n and 1/n² cannot overflow
-    s = 2 / (n + r);
-    k = 2 / (1 + r * r);
+    const r2 = r * r, d = r2 + 1;
+    sin = (2 * r) / d;
+    cos = (r2 - 1) / d;
   }
-  const c = 1 - k;
-  const kx = k * x, ky = k * y, kz = k * z;
-  return [
-    c + kx * x, kx * y - s * z, kx * z + s * y,
-    kx * y + s * z, c + ky * y, ky * z - s * x,
-    kx * z - s * y, ky * z + s * x, c + kz * z,
-  ];
+  return rotationEntries(cos, sin, w[0], w[1], w[2]);
 }
 
 /**

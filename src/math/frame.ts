@@ -1,6 +1,13 @@
 // Gram–Schmidt with the cross product (6.32)–(6.35): an orthonormal right-handed frame ⟨t, u, v⟩ around an axis v.
 import type { Frame, Vec3 } from './types.ts';
+import { unitDefect } from './rodrigues.ts';
 import { unitAxis } from './vec3.ts';
+
+/** (x, y, z)/√(x² + y² + z²) to first order, for a vector already unit to rounding: removes most of the rounding in its length. */
+function pullToUnit(x: number, y: number, z: number): Vec3 {
+  const d = unitDefect(x, y, z) / 2;
+  return [x - x * d, y - y * d, z - z * d];
+}
 
 /**
  * ⟨t, u, v⟩ with v = v/‖v‖, t = (y × v)/‖y × v‖ (6.32) and u = v × t (6.33); y × v = (v_z, 0, −v_x).
@@ -32,12 +39,13 @@ export function orthonormalFrame(v: Vec3): Frame {
   ax /= m2;
   az /= m2;
   const h = Math.sqrt(ax * ax + az * az);
-  const t: Vec3 = [az / h, 0, -ax / h];
+  const t: Vec3 = pullToUnit(az / h, 0, -ax / h);
   // u = v × t = (v_y t_z, v_z t_x − v_x t_z, −v_y t_x); the middle term is ‖(v_x, v_z)‖/‖v‖ = (m2/M)·h/‖v/M‖,
   // one quotient instead of a rounded sum of two products.
   const M = Math.max(m2, Math.abs(v[1]));
   const r = m2 / M, y = v[1] / M;
   const uy = (r * h) / Math.sqrt(r * r * h * h + y * y);
-  const u: Vec3 = [w[1] * t[2], uy, -w[1] * t[0]];
-  return { t, u, v: w };
+  const vv = pullToUnit(w[0], w[1], w[2]);
+  const u: Vec3 = pullToUnit(vv[1] * t[2], uy, -vv[1] * t[0]);
+  return { t, u, v: vv };
 }

@@ -3,6 +3,7 @@ import { checkNumber, fail } from './errors.ts';
 import type { Mat4, Vec3 } from './types.ts';
 import { rotationZ } from './axis-rotations.ts';
 import { multiply, transpose4 } from './mat4.ts';
+import { unitDefect } from './rodrigues.ts';
 
 const SAFE_MAX = 2 ** 500;
 const SAFE_MIN = 2 ** -500;
@@ -19,7 +20,11 @@ function scaledAxis(fn: string, v: unknown): Vec3 {
   return m > SAFE_MAX || m < SAFE_MIN ? [x / m, y / m, z / m] : [x, y, z];
 }
 
-/** cos φx, sin φx (6.53), (6.54) and cos φy, sin φy (6.56), (6.57), from the scaled components (internal). */
+/**
+ * cos φx, sin φx (6.53), (6.54) and cos φy, sin φy (6.56), (6.57), from the scaled components (internal).
+ * v need not be unit: each pair is normalized by its own length, which is what the chapter's z/d, y/d and
+ * d, x are for a unit v.
+ */
 function cosSines(x: number, y: number, z: number): { cx: number; sx: number; cy: number; sy: number } {
   const my = Math.max(Math.abs(y), Math.abs(z));
   let cx = 1, sx = 0;
@@ -36,7 +41,14 @@ function cosSines(x: number, y: number, z: number): { cx: number; sx: number; cy
   const mx = Math.max(Math.abs(x), d);
   const xs = x / mx, ds = d / mx;
   const r = Math.sqrt(xs * xs + ds * ds);
-  return { cx, sx, cy: ds / r, sy: xs / r };
+  let cy = ds / r, sy = xs / r;
+  // Both pairs come from a division by a rounded square root: pull them onto cos² + sin² = 1 (to first order).
+  const ex = unitDefect(cx, sx, 0), ey = unitDefect(cy, sy, 0);
+  cx -= (cx * ex) / 2;
+  sx -= (sx * ex) / 2;
+  cy -= (cy * ey) / 2;
+  sy -= (sy * ey) / 2;
+  return { cx, sx, cy, sy };
 }
 
 /**

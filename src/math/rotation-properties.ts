@@ -86,6 +86,9 @@ function det(Q: ArrayLike<number>, n: 3 | 4): number {
 export function isSpecialOrthogonal(Q: Mat3 | Mat4, tol = 1e-12): boolean {
   checkNumber('isSpecialOrthogonal', 'tol', tol);
   if (tol < 0) fail('isSpecialOrthogonal', 'tol', 'must be ≥ 0', tol);
+  if (!(Array.isArray(Q) || ArrayBuffer.isView(Q)) || (Q.length !== 9 && Q.length !== 16)) {
+    fail('isSpecialOrthogonal', 'Q', 'must be a Mat3 (9 numbers) or a Mat4 (16 numbers)', Q);
+  }
   const e = rotationError(Q);
   return e.orthogonality <= tol && e.determinant <= tol;
 }

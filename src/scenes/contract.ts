@@ -1,4 +1,5 @@
-// The figure-module contract: what src/scenes/<name>/figure.ts exports and what the framework gives it. Types only.
+// The figure-module contract: what src/scenes/<name>/figure.ts exports and what the framework gives it (types, and
+// the identity helper defineFigure). No three at run time.
 import type { PerspectiveCamera, Scene } from 'three';
 import type { AnyState, Schema } from '../embed/schema.ts';
 import type { Palette, ThemeName } from '../embed/palette.ts';
@@ -23,6 +24,8 @@ export interface HandleSpec {
   readonly label: string;
   /** Scene units: the sphere's radius for `sphere` (default 1); a length cap for `free` (default 4). */
   readonly radius?: number;
+  /** `sphere` only: directions a drag snaps to exactly when within 3° (e.g. ±y, to reach a special case). */
+  readonly snapTo?: readonly (readonly [number, number, number])[];
 }
 
 export interface FigureDefinition<S extends AnyState = AnyState, D = unknown> {
@@ -44,7 +47,8 @@ export interface FigureDefinition<S extends AnyState = AnyState, D = unknown> {
 }
 
 export interface PanelContext<S extends AnyState> {
-  /** Empty container for matrices and checks; its min-height is reserved from schema.layout.panelMinHeight. */
+  /** Empty container for matrices and checks; the controls and the panel together get
+   *  schema.layout.reserve (≥ 560 px wide) / reserveNarrow as min-height. */
   readonly panel: HTMLElement;
   /** Empty container for sliders and buttons, above the panel. */
   readonly controls: HTMLElement;

@@ -9,16 +9,15 @@ export interface RenderView {
   readonly camera: Camera;
   /** Called each frame the view is drawn, with its CSS size, before rendering (update the camera, the overlay). */
   beforeRender(width: number, height: number): void;
-  /** Context lost: stop drawing, show the still. */
+  /** Context lost: stop drawing, show the still (and ask whenRestored() to be told when it is back). */
   lost(): void;
-  /** Context back: rebuild. */
-  restored(): void;
 }
 
 class SharedRenderer {
   readonly canvas: HTMLCanvasElement;
   readonly gl: WebGLRenderer;
   private readonly views = new Set<RenderView>();
+  private readonly restoreWaiters = new Set<() => void>();
   private raf = 0;
   private isLost = false;
   private width = 0;
@@ -65,6 +64,11 @@ class SharedRenderer {
   remove(view: RenderView): void {
     this.views.delete(view);
     this.request(); // clear its rectangle
+  }
+
+  /** Calls `cb` once, when a lost context comes back. */
+  whenRestored(cb: () => void): void {
+    this.restoreWaiters.add(cb);
   }
 
   get lost(): boolean {
@@ -118,7 +122,9 @@ class SharedRenderer {
   private readonly onRestored = (): void => {
     this.isLost = false;
     this.width = this.height = 0; // force setSize
-    for (const view of [...this.views]) view.restored();
+    const waiters = [...this.restoreWaiters];
+    this.restoreWaiters.clear();
+    for (const cb of waiters) cb();
     this.request();
   };
 }

@@ -10,10 +10,11 @@ const root = resolve(import.meta.dirname, '../..');
 
 export default async function setup(project: TestProject) {
   chromiumPath(); // fail early, with the install hint, when Chromium is missing
-  const dist = resolve(root, 'dist');
+  // TG_OUT_DIR lets several people (or helpers) build and test at once without sharing dist/.
+  const dist = resolve(root, process.env.TG_OUT_DIR ?? 'dist');
   if (process.env.TG_SKIP_BUILD !== '1' || !existsSync(resolve(dist, 'index.html'))) {
     const started = Date.now();
-    const run = spawnSync(process.execPath, [resolve(root, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'warn'], {
+    const run = spawnSync(process.execPath, [resolve(root, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'warn', '--outDir', dist], {
       cwd: root,
       stdio: 'inherit',
     });

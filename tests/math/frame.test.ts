@@ -3,20 +3,13 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import * as THREE from 'three';
 import './matchers.ts';
-import { DEGENERATE_AXES, axisArb } from './reference.ts';
+import { DEGENERATE_AXES, axisArb, unitRef } from './reference.ts';
 import { orthonormalFrame } from '../../src/math/index.ts';
 import type { Frame, Vec3 } from '../../src/math/index.ts';
 
 // Independent helpers (not src/math): plain formulas.
 const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-/** The exact direction of v as a unit vector, computed by three.js after an exact power-of-two rescale. */
-function unitRef(v: readonly number[]): Vec3 {
-  const m = Math.max(...v.map(Math.abs));
-  const k = 2 ** -Math.round(Math.log2(m)); // exact for m in the normal range; two steps for subnormal inputs
-  const s = (x: number) => (k === Infinity ? x * 2 ** 600 * 2 ** -Math.round(Math.log2(m * 2 ** 600)) : x * k);
-  return new THREE.Vector3(s(v[0] as number), s(v[1] as number), s(v[2] as number)).normalize().toArray() as unknown as Vec3;
-}
 const TOL = 5e-16;
 
 function expectOrthonormalRightHanded(f: Frame): void {

@@ -33,7 +33,27 @@ export function threeSet(M: Arr): THREE.Matrix4 {
   return new THREE.Matrix4().fromArray(transposeN(M, 4));
 }
 
+/** v̂ = v/‖v‖ by three.js, after an exact power-of-two rescale so three's length() neither overflows nor underflows. */
+export function unitRef(v: readonly number[]): [number, number, number] {
+  const m = Math.max(...v.map(Math.abs));
+  const k = Math.round(Math.log2(m));
+  const w = v.map((x) => {
+    let y = x, kk = k;
+    while (kk > 1000) { y *= 2 ** -1000; kk -= 1000; }
+    while (kk < -1000) { y *= 2 ** 1000; kk += 1000; }
+    return y * 2 ** -kk;
+  });
+  return new THREE.Vector3(w[0], w[1], w[2]).normalize().toArray() as [number, number, number];
+}
+
 // ---- plain matrix helpers written here, not imported from src/math ----
+
+/** max_i |a_i − b_i|. */
+export function maxDiffOf(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs((a[i] as number) - (b[i] as number)));
+  return m;
+}
 
 export function transposeN(M: Arr, n: number): number[] {
   const out: number[] = [];

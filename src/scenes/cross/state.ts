@@ -5,4 +5,4 @@ export const schema = defineSchema('cross', 'The cross product', {
   a: vec3([1, 0, 0], { maxAbs: 4, label: 'vector a' }),
   b: vec3([0.5, 1, 0], { maxAbs: 4, label: 'vector b' }),
   swap: boolean(false, 'show b × a'),
-}, { aspect: '4 / 3', panelMinHeight: '10rem' });
+}, { aspect: '4 / 3', reserve: '13em', reserveNarrow: '21em' });

@@ -4,4 +4,4 @@ import { defineSchema, vec3 } from '../../embed/schema.ts';
 export const schema = defineSchema('dot-signs', 'The sign of a dot product', {
   a: vec3([1, 0, 0], { maxAbs: 4, label: 'vector a' }),
   b: vec3([0.6, 0.8, 0], { maxAbs: 4, label: 'vector b' }),
-}, { aspect: '4 / 3', panelMinHeight: '8rem' });
+}, { aspect: '4 / 3', reserve: '11em', reserveNarrow: '18em' });

@@ -5,4 +5,4 @@ export const schema = defineSchema('scale', 'Scaling and translation', {
   scale: vec3([1.5, 1, 0.75], { maxAbs: 4, label: 'scale factors (h, v, d)' }),
   offset: vec3([0, 0, 0], { maxAbs: 4, label: 'translation (a, b, c)' }),
   order: oneOf('scale-then-translate', ['scale-then-translate', 'translate-then-scale'] as const, 'order of S and T'),
-}, { aspect: '4 / 3', panelMinHeight: '12rem' });
+}, { aspect: '4 / 3', reserve: '15em', reserveNarrow: '24em' });

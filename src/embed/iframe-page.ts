@@ -1,0 +1,82 @@
+// embed.html: one figure, full-bleed, from the hash (#figure=arbitrary-axis&axis=1,1,0&angle=30); talks to its parent
+// by postMessage: posts tg:resize (and Canvas's lti.frameResize) and tg:state, accepts tg:set-state, ignores the rest.
+import './define.ts';
+import type { TgFigure } from './element.ts';
+import { FIGURE_NAMES } from './figure-names.ts';
+import { parseHash } from './hash.ts';
+
+const root = document.getElementById('figure-root') ?? document.body;
+let figure: TgFigure | null = null;
+let figureName: string | null = null;
+
+function post(message: unknown): void {
+  if (window.parent === window) return;
+  try {
+    window.parent.postMessage(message, '*'); // framing is the point: any course site may embed us; we send no secrets
+  } catch {
+    /* a detached parent */
+  }
+}
+
+function showPageError(text: string): void {
+  let p = document.querySelector<HTMLElement>('.embed-error');
+  if (!p) {
+    p = document.createElement('p');
+    p.className = 'embed-error';
+    p.setAttribute('role', 'alert');
+    root.before(p);
+  }
+  p.textContent = text; // text only, never markup from the hash
+}
+
+function mount(name: string, theme: string | null): TgFigure {
+  const el = document.createElement('tg-figure');
+  el.setAttribute('name', name);
+  if (theme) el.setAttribute('theme', theme);
+  el.addEventListener('change', (e) => {
+    post({ type: 'tg:state', figure: name, state: (e as CustomEvent).detail });
+  });
+  root.replaceChildren(el);
+  return el;
+}
+
+function applyHash(): void {
+  const parsed = parseHash(location.hash);
+  const theme = /(?:^|[#&])theme=(light|dark|auto)(?:&|$)/.exec(location.hash)?.[1] ?? null;
+  const partial = { ...parsed.partial };
+  delete partial.theme;
+  const name = parsed.figure ?? (figureName ?? 'arbitrary-axis');
+  if (!parsed.ok) showPageError(`${parsed.message} Showing ${parsed.figure ? 'the default state' : `the “${name}” figure`} instead. Figures: ${FIGURE_NAMES.join(', ')}.`);
+  if (!figure || name !== figureName) {
+    figure = mount(name, theme);
+    figureName = name;
+    document.title = `${figure.schemaInfo?.title ?? name} — 3-D Transformational Geometry`;
+  } else if (theme) figure.setAttribute('theme', theme);
+  if (parsed.ok || parsed.figure) {
+    // Field by field, so one hostile value is refused (with the figure's visible message) and the rest still apply.
+    for (const [key, value] of Object.entries(partial)) figure.setState({ [key]: value });
+  }
+}
+
+addEventListener('hashchange', applyHash);
+applyHash();
+
+// Height → parent (our own protocol and Canvas LMS's), whenever the document's size changes.
+let lastHeight = 0;
+new ResizeObserver(() => {
+  const height = Math.ceil(document.documentElement.scrollHeight);
+  if (height === lastHeight) return;
+  lastHeight = height;
+  post({ type: 'tg:resize', height });
+  post({ subject: 'lti.frameResize', height });
+}).observe(document.documentElement);
+
+// Messages from the parent: only { type: 'tg:set-state', state: {…} } is understood; anything else is ignored.
+addEventListener('message', (event: MessageEvent) => {
+  const data: unknown = event.data;
+  if (!data || typeof data !== 'object' || (data as { type?: unknown }).type !== 'tg:set-state') return;
+  const state = (data as { state?: unknown }).state;
+  if (!figure) return;
+  const ok = figure.setState(state);
+  if (!ok) post({ type: 'tg:state-refused', figure: figureName, state: figure.state });
+});

@@ -1,0 +1,387 @@
+// The figure kit: labelled axes, arrows, the unit sphere, a grid, the asymmetric "F", polylines and DOM labels.
+// Every placement matrix comes from src/math (frames, translations, scales) and goes through the adapter.
+import {
+  AmbientLight,
+  BoxGeometry,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  ConeGeometry,
+  CylinderGeometry,
+  DirectionalLight,
+  Group,
+  Line,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  PerspectiveCamera,
+  Scene,
+  SphereGeometry,
+  Vector3,
+  type Material,
+  type Object3D,
+} from 'three';
+import { frameMatrix, length, multiply, orthonormalFrame, scale, translation, unitize, type Mat4, type Vec3 } from '../math/index.ts';
+import type { Palette } from '../embed/palette.ts';
+import { applyMatrix, toVector3 } from './adapter.ts';
+
+type ColorName = keyof Palette;
+
+export interface ArrowOptions {
+  color: ColorName;
+  /** Text of the DOM label at the tip (e.g. 't'); bold = vector notation. */
+  label?: string;
+  /** Hover key: hovering the arrow calls ctx.highlight(key); highlight(key) lights it. */
+  key?: string;
+  /** Shaft radius (scene units, default 0.022). */
+  radius?: number;
+  /** Render as a dashed/faint guide. */
+  faint?: boolean;
+}
+
+/** An arrow from `from` along `vec`; its transforms come from math (orthonormalFrame → frameMatrix). */
+export class Arrow {
+  readonly object = new Group();
+  readonly key: string | null;
+  readonly label: Label | null;
+  readonly from = new Vector3();
+  readonly tip = new Vector3();
+  private readonly shaft: Mesh;
+  private readonly head: Mesh;
+  private readonly material: MeshLambertMaterial;
+  private readonly baseEmissive = new Color(0, 0, 0);
+  private readonly litEmissive: Color;
+  shown = true;
+
+  constructor(kit: Kit, o: ArrowOptions) {
+    this.key = o.key ?? null;
+    this.material = kit.track(new MeshLambertMaterial({ color: kit.color(o.color), transparent: !!o.faint, opacity: o.faint ? 0.45 : 1 }));
+    this.litEmissive = kit.color('highlight').multiplyScalar(0.55);
+    const r = o.radius ?? 0.022;
+    this.shaft = new Mesh(kit.shaftGeometry(r), this.material);
+    this.head = new Mesh(kit.headGeometry(r), this.material);
+    for (const m of [this.object, this.shaft, this.head]) m.matrixAutoUpdate = false;
+    this.object.add(this.shaft, this.head);
+    this.label = o.label ? kit.label(o.label, o.color) : null;
+  }
+
+  /** Places the arrow: tail at `from`, pointing along `vec` (its length is the arrow's length). */
+  set(from: Vec3, vec: Vec3): void {
+    const len = length(vec);
+    toVector3(from, this.from);
+    this.tip.set(from[0] + vec[0], from[1] + vec[1], from[2] + vec[2]);
+    const visible = len > 1e-9 && this.shown;
+    this.object.visible = visible;
+    if (this.label) this.label.visible = visible;
+    if (!visible) return;
+    const f = orthonormalFrame(vec);
+    // R maps z to the arrow's direction (6.61); the shaft and head are built along +z.
+    const place: Mat4 = multiply(translation(from[0], from[1], from[2]), frameMatrix(f.t, f.u, f.v));
+    applyMatrix(this.object, place);
+    const headLen = Math.min(0.12, len * 0.4);
+    applyMatrix(this.shaft, scale(1, 1, len - headLen));
+    applyMatrix(this.head, multiply(translation(0, 0, len - headLen), scale(1, 1, headLen)));
+    if (this.label) {
+      const u = unitize(vec);
+      this.label.world.set(this.tip.x + u[0] * 0.2, this.tip.y + u[1] * 0.2, this.tip.z + u[2] * 0.2);
+    }
+  }
+
+  setShown(shown: boolean): void {
+    this.shown = shown;
+    this.object.visible = shown && this.tip.distanceToSquared(this.from) > 1e-18;
+    if (this.label) this.label.visible = this.object.visible;
+  }
+
+  setLit(lit: boolean): void {
+    this.material.emissive.copy(lit ? this.litEmissive : this.baseEmissive);
+    this.label?.setLit(lit);
+  }
+}
+
+/** A DOM label in the figure's overlay, placed each frame at the projection of `world`. */
+export class Label {
+  readonly el: HTMLElement;
+  readonly world = new Vector3();
+  visible = true;
+  private lastX = NaN;
+  private lastY = NaN;
+  private shownState = true;
+
+  constructor(el: HTMLElement) {
+    this.el = el;
+  }
+
+  setLit(lit: boolean): void {
+    this.el.classList.toggle('lit', lit);
+  }
+
+  /** Called by the framework each frame. */
+  place(x: number, y: number, inFront: boolean): void {
+    const show = this.visible && inFront;
+    if (show !== this.shownState) {
+      this.shownState = show;
+      this.el.hidden = !show;
+    }
+    if (!show) return;
+    if (Math.abs(x - this.lastX) < 0.25 && Math.abs(y - this.lastY) < 0.25) return;
+    this.lastX = x;
+    this.lastY = y;
+    this.el.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px) translate(-50%, -50%)`;
+  }
+}
+
+/** A line strip with a fixed-capacity buffer, rewritten in place (no allocation per update). */
+export class Polyline {
+  readonly object: Line;
+  private readonly positions: Float32Array;
+  private readonly attr: BufferAttribute;
+  readonly capacity: number;
+
+  constructor(kit: Kit, capacity: number, color: ColorName, opacity = 1) {
+    this.capacity = capacity;
+    this.positions = new Float32Array(capacity * 3);
+    const g = kit.track(new BufferGeometry());
+    this.attr = new BufferAttribute(this.positions, 3);
+    g.setAttribute('position', this.attr);
+    g.setDrawRange(0, 0);
+    this.object = new Line(g, kit.track(new LineBasicMaterial({ color: kit.color(color), transparent: opacity < 1, opacity })));
+    this.object.frustumCulled = false;
+    this.object.matrixAutoUpdate = false;
+  }
+
+  /** Writes points (x0, y0, z0, x1, …) from a flat array or a list of Vec3. */
+  set(points: ArrayLike<number> | readonly Vec3[]): void {
+    let n = 0;
+    if (points.length && Array.isArray(points[0])) {
+      const list = points as readonly Vec3[];
+      n = Math.min(list.length, this.capacity);
+      for (let i = 0; i < n; i++) {
+        this.positions[3 * i] = list[i][0];
+        this.positions[3 * i + 1] = list[i][1];
+        this.positions[3 * i + 2] = list[i][2];
+      }
+    } else {
+      const flat = points as ArrayLike<number>;
+      n = Math.min(Math.floor(flat.length / 3), this.capacity);
+      for (let i = 0; i < 3 * n; i++) this.positions[i] = flat[i];
+    }
+    this.attr.needsUpdate = true;
+    this.object.geometry.setDrawRange(0, n);
+  }
+}
+
+/**
+ * One kit per built scene: it creates three.js objects in the theme's colours, remembers every geometry, material
+ * and label it made, and frees them all in dispose().
+ */
+export class Kit {
+  readonly palette: Palette;
+  readonly overlay: HTMLElement;
+  readonly arrows: Arrow[] = [];
+  readonly labels: Label[] = [];
+  private readonly disposables: { dispose(): void }[] = [];
+  private shaftGeo = new Map<number, BufferGeometry>();
+  private headGeo = new Map<number, BufferGeometry>();
+
+  constructor(palette: Palette, overlay: HTMLElement) {
+    this.palette = palette;
+    this.overlay = overlay;
+  }
+
+  color(name: ColorName): Color {
+    return new Color(this.palette[name]);
+  }
+
+  track<T extends { dispose(): void }>(thing: T): T {
+    this.disposables.push(thing);
+    return thing;
+  }
+
+  /** A scene with the standard soft lighting. */
+  scene(): Scene {
+    const scene = new Scene();
+    scene.add(new AmbientLight(0xffffff, 1.6));
+    const sun = new DirectionalLight(0xffffff, 1.6);
+    sun.position.set(2, 4, 3);
+    scene.add(sun);
+    return scene;
+  }
+
+  /** The default camera: 30° field of view, looking at the origin (the framework orbits it). */
+  camera(): PerspectiveCamera {
+    return new PerspectiveCamera(30, 4 / 3, 0.1, 100);
+  }
+
+  /** Shaft along +z from 0 to 1 (scaled along z by the arrow length). */
+  shaftGeometry(r: number): BufferGeometry {
+    let g = this.shaftGeo.get(r);
+    if (!g) {
+      g = this.track(new CylinderGeometry(r, r, 1, 12, 1));
+      g.rotateX(Math.PI / 2).translate(0, 0, 0.5); // bake: three's cylinder is along y
+      this.shaftGeo.set(r, g);
+    }
+    return g;
+  }
+
+  /** Cone along +z from 0 to 1 (scaled along z by the head length). */
+  headGeometry(r: number): BufferGeometry {
+    let g = this.headGeo.get(r);
+    if (!g) {
+      g = this.track(new ConeGeometry(r * 3, 1, 16, 1));
+      g.rotateX(Math.PI / 2).translate(0, 0, 0.5);
+      this.headGeo.set(r, g);
+    }
+    return g;
+  }
+
+  arrow(o: ArrowOptions): Arrow {
+    const a = new Arrow(this, o);
+    this.arrows.push(a);
+    return a;
+  }
+
+  /** x, y, z arrows of `len` with bold labels (x red, y green, z blue; the labels tell them apart too). */
+  axes(len = 1.35): Group {
+    const g = new Group();
+    g.matrixAutoUpdate = false;
+    const dirs: [ColorName, Vec3][] = [['x', [len, 0, 0]], ['y', [0, len, 0]], ['z', [0, 0, len]]];
+    for (const [name, vec] of dirs) {
+      const a = this.arrow({ color: name, label: name, key: name, radius: 0.012 });
+      a.set([0, 0, 0], vec);
+      g.add(a.object);
+    }
+    // The negative half-axes, as thin lines.
+    const neg = new Float32Array([0, 0, 0, -len, 0, 0, 0, 0, 0, 0, -len, 0, 0, 0, 0, 0, 0, -len]);
+    const geo = this.track(new BufferGeometry());
+    geo.setAttribute('position', new BufferAttribute(neg, 3));
+    const line = new LineSegments(geo, this.track(new LineBasicMaterial({ color: this.color('muted'), transparent: true, opacity: 0.5 })));
+    line.matrixAutoUpdate = false;
+    g.add(line);
+    return g;
+  }
+
+  /** The unit sphere (or radius r): a faint shell with the equator and two meridians. */
+  unitSphere(r = 1): Group {
+    const g = new Group();
+    g.matrixAutoUpdate = false;
+    const shell = new Mesh(
+      this.track(new SphereGeometry(r, 32, 16)),
+      this.track(new MeshBasicMaterial({ color: this.color('grid'), transparent: true, opacity: 0.1, depthWrite: false })),
+    );
+    shell.matrixAutoUpdate = false;
+    shell.renderOrder = -1;
+    const n = 96;
+    const pts: number[] = [];
+    const circle = (f: (c: number, s: number) => [number, number, number]) => {
+      for (let i = 0; i < n; i++) {
+        const a0 = (2 * Math.PI * i) / n, a1 = (2 * Math.PI * (i + 1)) / n;
+        pts.push(...f(Math.cos(a0) * r, Math.sin(a0) * r), ...f(Math.cos(a1) * r, Math.sin(a1) * r));
+      }
+    };
+    circle((c, s) => [c, 0, s]); // equator (xz-plane)
+    circle((c, s) => [c, s, 0]); // xy-plane
+    circle((c, s) => [0, c, s]); // yz-plane
+    const geo = this.track(new BufferGeometry());
+    geo.setAttribute('position', new BufferAttribute(new Float32Array(pts), 3));
+    const rings = new LineSegments(geo, this.track(new LineBasicMaterial({ color: this.color('grid'), transparent: true, opacity: 0.8 })));
+    rings.matrixAutoUpdate = false;
+    g.add(shell, rings);
+    return g;
+  }
+
+  /** A square grid in the xz-plane (y = 0), `size` wide with `divisions` cells. */
+  grid(size = 3, divisions = 6): LineSegments {
+    const pts: number[] = [];
+    const h = size / 2;
+    for (let i = 0; i <= divisions; i++) {
+      const p = -h + (size * i) / divisions;
+      pts.push(p, 0, -h, p, 0, h, -h, 0, p, h, 0, p);
+    }
+    const geo = this.track(new BufferGeometry());
+    geo.setAttribute('position', new BufferAttribute(new Float32Array(pts), 3));
+    const lines = new LineSegments(geo, this.track(new LineBasicMaterial({ color: this.color('grid'), transparent: true, opacity: 0.6 })));
+    lines.matrixAutoUpdate = false;
+    return lines;
+  }
+
+  /**
+   * The asymmetric object: a block letter "F" in the plane z = 0 (its stem along +y, its arms along +x), `size`
+   * tall, with its lower-left corner at `at`. Its handedness shows at a glance, so any rotation is visible.
+   */
+  letterF(o: { color?: ColorName; size?: number; at?: Vec3; ghost?: boolean } = {}): Group {
+    const s = o.size ?? 0.5;
+    const at = o.at ?? [0, 0, 0];
+    const t = s * 0.2; // stroke
+    const depth = s * 0.12;
+    const mat = this.track(
+      o.ghost
+        ? new MeshBasicMaterial({ color: this.color(o.color ?? 'ghost'), transparent: true, opacity: 0.35, depthWrite: false })
+        : new MeshLambertMaterial({ color: this.color(o.color ?? 'object') }),
+    );
+    const g = new Group();
+    g.matrixAutoUpdate = false;
+    const box = (w: number, hgt: number, x: number, y: number) => {
+      const geo = this.track(new BoxGeometry(w, hgt, depth));
+      geo.translate(at[0] + x + w / 2, at[1] + y + hgt / 2, at[2]);
+      const m = new Mesh(geo, mat);
+      m.matrixAutoUpdate = false;
+      g.add(m);
+    };
+    box(t, s, 0, 0); // stem
+    box(s * 0.65, t, t, s - t); // top arm
+    box(s * 0.42, t, t, s * 0.45); // middle arm
+    return g;
+  }
+
+  /** A small sphere (a point, a handle's knob). */
+  dot(color: ColorName, r = 0.045): Mesh {
+    const m = new Mesh(this.track(new SphereGeometry(r, 16, 10)), this.track(new MeshLambertMaterial({ color: this.color(color) })));
+    m.matrixAutoUpdate = false;
+    return m;
+  }
+
+  polyline(capacity: number, color: ColorName, opacity = 1): Polyline {
+    return new Polyline(this, capacity, color, opacity);
+  }
+
+  /** A DOM label (text in the theme colour `color`, AA contrast on the stage background). */
+  label(text: string, color: ColorName = 'fg'): Label {
+    const el = document.createElement('span');
+    el.className = 'label';
+    el.setAttribute('aria-hidden', 'true');
+    el.style.color = `var(--${color})`;
+    // Single-letter vector names are bold upright (the chapter's notation); the rest stays italic.
+    if (/^[a-z]$/.test(text)) {
+      const b = document.createElement('b');
+      b.textContent = text;
+      el.append(b);
+    } else el.textContent = text;
+    this.overlay.append(el);
+    const label = new Label(el);
+    this.labels.push(label);
+    return label;
+  }
+
+  /** Lights every arrow whose key matches (null: none). */
+  highlight(key: string | null): void {
+    for (const a of this.arrows) if (a.key) a.setLit(a.key === key);
+  }
+
+  /** Places an object by a math matrix (same as the adapter's applyMatrix). */
+  place(object: Object3D, m: Mat4): void {
+    applyMatrix(object, m);
+  }
+
+  dispose(): void {
+    for (const d of this.disposables) d.dispose();
+    this.disposables.length = 0;
+    for (const l of this.labels) l.el.remove();
+    this.labels.length = 0;
+    this.arrows.length = 0;
+  }
+}
+
+export type { Material };

@@ -1,0 +1,350 @@
+// Mounts one figure's three.js scene into its element: the shared renderer, the camera and its orbit, the overlay
+// (labels, handle hit regions), dragging handles with pointer capture, and hover picking of arrows.
+import { Mesh, PerspectiveCamera, Raycaster, Vector2, Vector3 } from 'three';
+import type { FigureDefinition, FigureScene, HandleSpec, SceneContext, Source } from './contract.ts';
+import type { AnyState, Vec3Value } from '../embed/schema.ts';
+import { PALETTES, type ThemeName } from '../embed/palette.ts';
+import { unitize } from '../math/index.ts';
+import { Kit } from './kit.ts';
+import { getSharedRenderer, type RenderView } from './renderer.ts';
+
+/** What the element gives the scene (the element itself never imports three). */
+export interface SceneHost {
+  readonly stage: HTMLElement;
+  readonly overlay: HTMLElement;
+  readonly tools: HTMLElement;
+  readonly theme: ThemeName;
+  getState(): AnyState;
+  setState(partial: Record<string, unknown>, source?: Source): boolean;
+  highlight(key: string | null): void;
+  /** The WebGL context was lost: show the still. */
+  lost(): void;
+  /** It is back: build again. */
+  restored(): void;
+}
+
+export interface MountedScene {
+  update(state: AnyState, derived: unknown): void;
+  highlight(key: string | null): void;
+  handlePosition(id: string): { x: number; y: number } | null;
+  dispose(): void;
+}
+
+const DEG = Math.PI / 180;
+const SNAP = 3 * DEG; // drags within 3° of a handle's snap direction land exactly on it
+
+interface HandleRuntime {
+  spec: HandleSpec;
+  el: HTMLElement;
+  knob: Mesh;
+  world: Vector3;
+  lastX: number;
+  lastY: number;
+}
+
+// Scratch values (module-private; reused on every pointer move so a drag allocates no three objects).
+const _ndc = new Vector2();
+const _v1 = new Vector3();
+const _v2 = new Vector3();
+const _v3 = new Vector3();
+const _raycaster = new Raycaster();
+
+export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene | { error: string } {
+  const shared = getSharedRenderer();
+  if ('error' in shared) return shared;
+  if (shared.lost) return { error: 'the graphics context is being restored.' };
+
+  const palette = PALETTES[host.theme];
+  const kit = new Kit(palette, host.overlay);
+  const requestRender = shared.request;
+  const ctx: SceneContext<AnyState> = {
+    kit,
+    theme: host.theme,
+    palette,
+    getState: host.getState,
+    setState: (p, source = 'pointer') => host.setState(p as Record<string, unknown>, source),
+    highlight: host.highlight,
+    requestRender,
+  };
+  const fs: FigureScene<AnyState, unknown> = def.scene(ctx);
+  const camera = fs.camera ?? kit.camera();
+
+  // ── the orbit (camera placement only; figure transforms come from src/math) ─────────────────────────────
+  const orbit = { az: 35 * DEG, el: 20 * DEG, dist: 6.2 };
+  const TARGET_Y = 0.15; // look slightly above the origin: the axes reach higher (labels) than the sphere reaches low
+  const placeCamera = () => {
+    const c = Math.cos(orbit.el);
+    camera.position.set(orbit.dist * c * Math.sin(orbit.az), TARGET_Y + orbit.dist * Math.sin(orbit.el), orbit.dist * c * Math.cos(orbit.az));
+    camera.up.set(0, 1, 0);
+    camera.lookAt(0, TARGET_Y, 0);
+    camera.updateMatrixWorld();
+  };
+  placeCamera();
+  let width = 0;
+  let height = 0;
+  const setAspect = (w: number, h: number) => {
+    if (w === width && h === height) return;
+    width = w;
+    height = h;
+    camera.aspect = w / h;
+    // Keep the unit sphere and the axes in view in tall and wide boxes alike.
+    camera.fov = w >= h ? 30 : 2 * Math.atan(Math.tan(15 * DEG) * (h / w)) / DEG;
+    camera.updateProjectionMatrix();
+  };
+
+  // ── handles ─────────────────────────────────────────────────────────────────────────────────────────────
+  const handles: HandleRuntime[] = (def.handles ?? []).map((spec) => {
+    const el = document.createElement('div');
+    el.className = 'handle';
+    el.dataset.handle = spec.id;
+    el.tabIndex = 0;
+    el.setAttribute('role', 'application');
+    el.setAttribute('aria-roledescription', 'draggable handle');
+    el.setAttribute('aria-label', `${spec.label}: drag it, or use the arrow keys (Shift for fine steps)`);
+    host.overlay.append(el);
+    const knob = kit.dot('accent', 0.05);
+    fs.scene.add(knob);
+    return { spec, el, knob, world: new Vector3(), lastX: NaN, lastY: NaN };
+  });
+
+  const handleWorld = (h: HandleRuntime, state: AnyState) => {
+    const v = state[h.spec.field] as Vec3Value;
+    if (h.spec.kind === 'sphere') {
+      const u = unitize(v);
+      const r = h.spec.radius ?? 1;
+      h.world.set(u[0] * r, u[1] * r, u[2] * r);
+    } else h.world.set(v[0], v[1], v[2]);
+    h.knob.matrix.makeTranslation(h.world.x, h.world.y, h.world.z); // a position only, no figure matrix
+    h.knob.matrixWorldNeedsUpdate = true;
+  };
+
+  const project = (world: Vector3, out: Vector3, w: number, h: number) => {
+    out.copy(world).project(camera);
+    const inFront = out.z < 1;
+    out.set(((out.x + 1) / 2) * w, ((1 - out.y) / 2) * h, out.z);
+    return inFront;
+  };
+
+  const syncOverlay = (w: number, h: number) => {
+    for (const l of kit.labels) {
+      const front = project(l.world, _v1, w, h);
+      l.place(_v1.x, _v1.y, front);
+    }
+    for (const hd of handles) {
+      project(hd.world, _v1, w, h);
+      if (Math.abs(_v1.x - hd.lastX) < 0.25 && Math.abs(_v1.y - hd.lastY) < 0.25) continue;
+      hd.lastX = _v1.x;
+      hd.lastY = _v1.y;
+      hd.el.style.transform = `translate(${_v1.x.toFixed(1)}px, ${_v1.y.toFixed(1)}px)`;
+    }
+  };
+
+  const view: RenderView = {
+    stage: host.stage,
+    scene: fs.scene,
+    camera,
+    beforeRender(w, h) {
+      setAspect(w, h);
+      syncOverlay(w, h);
+    },
+    lost() {
+      shared.whenRestored(host.restored);
+      host.lost();
+    },
+  };
+
+  // ── pointer input ──────────────────────────────────────────────────────────────────────────────────────
+  let drag: { kind: 'handle'; h: HandleRuntime; id: number; rect: DOMRect } | { kind: 'orbit'; id: number; x: number; y: number } | null = null;
+  let hoverKey: string | null = null;
+  const coarse = typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
+  let orbitOn = false;
+  let orbitButton: HTMLButtonElement | null = null;
+  if (coarse) {
+    // Touch: one finger scrolls the page unless the reader turns orbiting on (the handles always take their drag).
+    orbitButton = document.createElement('button');
+    orbitButton.type = 'button';
+    orbitButton.textContent = 'Turn view';
+    orbitButton.setAttribute('aria-pressed', 'false');
+    orbitButton.addEventListener('click', () => {
+      orbitOn = !orbitOn;
+      orbitButton!.setAttribute('aria-pressed', String(orbitOn));
+      host.stage.classList.toggle('orbit-on', orbitOn);
+    });
+    host.tools.append(orbitButton);
+  }
+
+  const setNdc = (clientX: number, clientY: number, rect: DOMRect) => {
+    _ndc.set(((clientX - rect.left) / rect.width) * 2 - 1, -(((clientY - rect.top) / rect.height) * 2 - 1));
+    setAspect(rect.width, rect.height);
+    _raycaster.setFromCamera(_ndc, camera);
+  };
+
+  /** Sphere drag: the ray ∩ sphere point nearer the current tip, else the silhouette point nearest the ray. */
+  const sphereTarget = (h: HandleRuntime, out: Vector3): Vector3 => {
+    const r = h.spec.radius ?? 1;
+    const o = _raycaster.ray.origin;
+    const d = _raycaster.ray.direction;
+    const b = o.dot(d);
+    const c = o.lengthSq() - r * r;
+    const disc = b * b - c;
+    if (disc >= 0) {
+      const sq = Math.sqrt(disc);
+      _v2.copy(d).multiplyScalar(-b - sq).add(o);
+      _v3.copy(d).multiplyScalar(-b + sq).add(o);
+      return out.copy(_v2.distanceToSquared(h.world) <= _v3.distanceToSquared(h.world) ? _v2 : _v3).divideScalar(r);
+    }
+    // Silhouette: S·C = r², |S| = r, in the plane of the camera, the origin and the ray.
+    const cl = o.length();
+    _v2.copy(o).divideScalar(cl); // ĉ
+    _v3.copy(d).multiplyScalar(-b).add(o); // the ray's point nearest the origin
+    _v3.addScaledVector(_v2, -_v3.dot(_v2)).normalize(); // ŵ ⟂ ĉ toward the ray
+    const a = (r * r) / cl;
+    const s = Math.sqrt(Math.max(0, r * r - a * a));
+    return out.copy(_v2).multiplyScalar(a).addScaledVector(_v3, s).divideScalar(r);
+  };
+
+  /** Free drag: the camera-facing plane through the current tip. */
+  const freeTarget = (h: HandleRuntime, out: Vector3): Vector3 | null => {
+    camera.getWorldDirection(_v2);
+    const denom = _v2.dot(_raycaster.ray.direction);
+    if (Math.abs(denom) < 1e-6) return null;
+    const t = _v2.dot(_v3.copy(h.world).sub(_raycaster.ray.origin)) / denom;
+    out.copy(_raycaster.ray.direction).multiplyScalar(t).add(_raycaster.ray.origin);
+    const cap = h.spec.radius ?? 4;
+    if (out.length() > cap) out.setLength(cap);
+    return out;
+  };
+
+  const dragTo = (h: HandleRuntime, clientX: number, clientY: number, rect: DOMRect) => {
+    setNdc(clientX, clientY, rect);
+    const p = h.spec.kind === 'sphere' ? sphereTarget(h, _v1) : freeTarget(h, _v1);
+    if (!p) return;
+    let x = p.x, y = p.y, z = p.z;
+    if (h.spec.kind === 'sphere') {
+      for (const s of h.spec.snapTo ?? []) {
+        const cos = (x * s[0] + y * s[1] + z * s[2]) / Math.hypot(s[0], s[1], s[2]);
+        if (cos > Math.cos(SNAP)) [x, y, z] = s;
+      }
+    }
+    host.setState({ [h.spec.field]: [x, y, z] }, 'pointer');
+  };
+
+  const pickArrow = (px: number, py: number): string | null => {
+    let best: string | null = null;
+    let bestD = 9; // px
+    for (const a of kit.arrows) {
+      if (!a.key || !a.object.visible) continue;
+      project(a.from, _v2, width, height);
+      project(a.tip, _v3, width, height);
+      const dx = _v3.x - _v2.x, dy = _v3.y - _v2.y;
+      const l2 = dx * dx + dy * dy;
+      const t = l2 > 0 ? Math.max(0, Math.min(1, ((px - _v2.x) * dx + (py - _v2.y) * dy) / l2)) : 0;
+      const d = Math.hypot(px - (_v2.x + t * dx), py - (_v2.y + t * dy));
+      if (d < bestD) {
+        bestD = d;
+        best = a.key;
+      }
+    }
+    return best;
+  };
+
+  const onPointerDown = (e: PointerEvent) => {
+    if (drag || e.button !== 0) return;
+    const target = e.composedPath()[0] as HTMLElement;
+    const id = target?.dataset?.handle;
+    const h = id ? handles.find((x) => x.spec.id === id) : undefined;
+    if (h) {
+      e.preventDefault();
+      h.el.setPointerCapture(e.pointerId);
+      h.el.classList.add('dragging');
+      h.el.focus({ preventScroll: true });
+      drag = { kind: 'handle', h, id: e.pointerId, rect: host.stage.getBoundingClientRect() };
+      return;
+    }
+    if (target !== host.stage && !host.overlay.contains(target)) return; // a tool button
+    if (e.pointerType === 'mouse' || orbitOn) {
+      host.stage.setPointerCapture(e.pointerId);
+      drag = { kind: 'orbit', id: e.pointerId, x: e.clientX, y: e.clientY };
+    }
+  };
+
+  const onPointerMove = (e: PointerEvent) => {
+    if (drag && e.pointerId === drag.id) {
+      if (drag.kind === 'handle') dragTo(drag.h, e.clientX, e.clientY, drag.rect);
+      else {
+        orbit.az -= (e.clientX - drag.x) * 0.008;
+        orbit.el = Math.max(-85 * DEG, Math.min(85 * DEG, orbit.el + (e.clientY - drag.y) * 0.008));
+        drag.x = e.clientX;
+        drag.y = e.clientY;
+        placeCamera();
+        requestRender();
+      }
+      return;
+    }
+    if (e.pointerType !== 'mouse' || e.buttons !== 0 || !width) return;
+    const rect = host.stage.getBoundingClientRect();
+    const key = pickArrow(e.clientX - rect.left, e.clientY - rect.top);
+    if (key !== hoverKey) {
+      hoverKey = key;
+      host.highlight(key);
+    }
+  };
+
+  const endDrag = (e: PointerEvent) => {
+    if (!drag || e.pointerId !== drag.id) return;
+    if (drag.kind === 'handle') drag.h.el.classList.remove('dragging');
+    drag = null;
+  };
+
+  const onPointerLeave = () => {
+    if (hoverKey !== null && !drag) {
+      hoverKey = null;
+      host.highlight(null);
+    }
+  };
+
+  const stage = host.stage;
+  stage.addEventListener('pointerdown', onPointerDown);
+  stage.addEventListener('pointermove', onPointerMove);
+  stage.addEventListener('pointerup', endDrag);
+  stage.addEventListener('pointercancel', endDrag);
+  stage.addEventListener('lostpointercapture', endDrag);
+  stage.addEventListener('pointerleave', onPointerLeave);
+
+  shared.add(view);
+
+  return {
+    update(state, derived) {
+      fs.update(state, derived);
+      for (const h of handles) handleWorld(h, state);
+      requestRender();
+    },
+    highlight(key) {
+      kit.highlight(key);
+      fs.highlight?.(key);
+      requestRender();
+    },
+    handlePosition(id) {
+      const h = handles.find((x) => x.spec.id === id);
+      if (!h) return null;
+      const rect = stage.getBoundingClientRect();
+      setAspect(rect.width, rect.height);
+      project(h.world, _v1, rect.width, rect.height);
+      return { x: rect.left + _v1.x, y: rect.top + _v1.y };
+    },
+    dispose() {
+      shared.remove(view);
+      stage.removeEventListener('pointerdown', onPointerDown);
+      stage.removeEventListener('pointermove', onPointerMove);
+      stage.removeEventListener('pointerup', endDrag);
+      stage.removeEventListener('pointercancel', endDrag);
+      stage.removeEventListener('lostpointercapture', endDrag);
+      stage.removeEventListener('pointerleave', onPointerLeave);
+      for (const h of handles) h.el.remove();
+      orbitButton?.remove();
+      stage.classList.remove('orbit-on');
+      fs.dispose?.();
+      kit.dispose();
+    },
+  };
+}

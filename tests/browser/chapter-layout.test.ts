@@ -1,0 +1,308 @@
+// The built chapter page in Chromium: no sideways scroll at 320 and 1440 px, contents, theme toggle (remembered, set
+// before first paint), step cards and try-links, CLS 0.00 over a full scroll, accessibility, budgets, and screenshots.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { mkdirSync, readFileSync, readdirSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import type { Browser, BrowserContext, Page } from 'playwright-core';
+import { launchChromium, scrollThrough } from './harness.ts';
+
+const DIST = resolve(import.meta.dirname, '../../dist');
+const SHOTS = resolve(import.meta.dirname, 'screenshots');
+const AXE = readFileSync(resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js'), 'utf8');
+const WIDTHS = [320, 1440] as const;
+
+let browser: Browser;
+let url: string;
+
+beforeAll(async () => {
+  mkdirSync(SHOTS, { recursive: true });
+  browser = await launchChromium();
+  url = inject('siteUrl');
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+/** Records layout shifts and CSP violations from the very start of the page. */
+const RECORDER = () => {
+  const w = window as unknown as { __shifts: Array<{ value: number; sources: string[]; t: number }>; __csp: string[]; __firstFrameTheme?: string | null };
+  w.__shifts = [];
+  w.__csp = [];
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries() as Array<PerformanceEntry & { value: number; hadRecentInput: boolean; sources?: Array<{ node?: Node }> }>) {
+      if (e.hadRecentInput) continue;
+      const sources = (e.sources ?? []).map((s) => {
+        const el = s.node instanceof Element ? s.node : s.node?.parentElement;
+        return el ? `${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ''}${el.className && typeof el.className === 'string' ? `.${el.className.split(' ')[0]}` : ''}` : '?';
+      });
+      w.__shifts.push({ value: e.value, sources, t: Math.round(e.startTime) });
+    }
+  }).observe({ type: 'layout-shift', buffered: true });
+  document.addEventListener('securitypolicyviolation', (e) => w.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+  requestAnimationFrame(() => {
+    w.__firstFrameTheme = document.documentElement.getAttribute('data-theme');
+  });
+};
+
+async function open(width: number, options: { colorScheme?: 'light' | 'dark'; context?: BrowserContext } = {}): Promise<{ page: Page; context: BrowserContext; errors: string[] }> {
+  const context = options.context ?? (await browser.newContext({ viewport: { width, height: width < 600 ? 720 : 900 }, colorScheme: options.colorScheme ?? 'light' }));
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
+  page.on('console', (m) => {
+    if (m.type() === 'error' && /Content Security Policy|Refused to/.test(m.text())) errors.push(m.text());
+  });
+  await page.addInitScript(RECORDER);
+  await page.goto(url, { waitUntil: 'load' });
+  return { page, context, errors };
+}
+
+const overflow = (page: Page) =>
+  page.evaluate(() => ({ scroll: document.documentElement.scrollWidth, client: document.documentElement.clientWidth }));
+
+async function shoot(page: Page, name: string, target?: string): Promise<void> {
+  if (target) {
+    await page.evaluate((sel) => {
+      const el = document.querySelector(sel)!;
+      window.scrollTo(0, el.getBoundingClientRect().top + scrollY - 90);
+    }, target);
+  } else await page.evaluate(() => window.scrollTo(0, 0));
+  await page.waitForTimeout(250);
+  await page.screenshot({ path: resolve(SHOTS, `${name}.png`) });
+}
+
+describe.each(WIDTHS)('at %i px', (width) => {
+  it('has no sideways page scroll, top to bottom, in light and dark', async () => {
+    const { page, context } = await open(width);
+    expect(await overflow(page)).toSatisfy((o: { scroll: number; client: number }) => o.scroll <= o.client);
+    await page.click('.theme-toggle');
+    expect(await overflow(page)).toSatisfy((o: { scroll: number; client: number }) => o.scroll <= o.client);
+    // Nothing but equation boxes (and the contents) may be wider than the viewport.
+    const wide = await page.evaluate(() => {
+      const vw = document.documentElement.clientWidth;
+      return [...document.querySelectorAll('main *')]
+        .filter((el) => {
+          const r = el.getBoundingClientRect();
+          return r.width > 0 && (r.right > vw + 0.5 || r.left < -0.5) && !el.closest('.eq-body, .katex, tg-figure');
+        })
+        .map((el) => `${el.tagName.toLowerCase()}.${el.className}`)
+        .slice(0, 5);
+    });
+    expect(wide).toEqual([]);
+    await context.close();
+  });
+
+  it('has the contents (sidebar when wide, a menu when narrow) and marks the section being read', async () => {
+    const { page, context } = await open(width);
+    const side = page.locator('.toc-side');
+    const menu = page.locator('.toc-menu');
+    if (width >= 1440) {
+      expect(await side.isVisible()).toBe(true);
+      expect(await menu.isVisible()).toBe(false);
+      expect(await side.locator('a[href^="#sec-"]').count()).toBe(6);
+    } else {
+      expect(await side.isVisible()).toBe(false);
+      await menu.locator('summary').click();
+      expect(await menu.locator('a[href="#sec-6.4"]').isVisible()).toBe(true);
+      await menu.locator('a[href="#sec-6.4"]').click();
+      expect(await menu.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+    }
+    await page.evaluate(() => document.getElementById('sec-6.4')!.scrollIntoView());
+    await page.waitForTimeout(300);
+    const current = await page.evaluate(() => [...document.querySelectorAll('.toc a[aria-current]')].map((a) => a.getAttribute('href')));
+    expect(current).toContain('#sec-6.4');
+    expect(current).not.toContain('#sec-6.3');
+    await context.close();
+  });
+
+  it('keeps cumulative layout shift at 0.00 over a full scroll', async () => {
+    const { page, context, errors } = await open(width);
+    await page.waitForTimeout(300);
+    await scrollThrough(page, 150);
+    await page.waitForTimeout(500);
+    const shifts = await page.evaluate(() => (window as unknown as { __shifts: Array<{ value: number; sources: string[]; t: number }> }).__shifts);
+    const cls = shifts.reduce((s, e) => s + e.value, 0);
+    console.log(`[layout] ${width}px: CLS ${cls.toFixed(4)} over ${shifts.length} shift(s)`, shifts.slice(0, 5));
+    expect(Number(cls.toFixed(2))).toBe(0);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('passes axe (WCAG 2 A/AA, contrast included) in light and dark', async () => {
+    const context = await browser.newContext({ viewport: { width, height: 900 }, bypassCSP: true });
+    const { page } = await open(width, { context });
+    for (const theme of ['light', 'dark']) {
+      await page.evaluate((t) => document.documentElement.setAttribute('data-theme', t), theme);
+      await page.evaluate(AXE);
+      const result = await page.evaluate(() =>
+        (window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<{ violations: Array<{ id: string; impact: string; nodes: Array<{ target: string[] }> }> }> } }).axe.run(
+          { exclude: [['tg-figure']] }, // the figure element is tested with the figures
+          { runOnly: ['wcag2a', 'wcag2aa', 'wcag21aa', 'best-practice'] },
+        ),
+      );
+      const found = result.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+      expect(found, `${theme} theme`).toEqual([]);
+    }
+    await context.close();
+  });
+
+  it('takes screenshots in light and dark', async () => {
+    for (const theme of ['light', 'dark'] as const) {
+      const { page, context } = await open(width, { colorScheme: theme });
+      await page.evaluate(() => document.fonts.ready);
+      const tag = `chapter-${width}-${theme}`;
+      await shoot(page, `${tag}-top`);
+      await shoot(page, `${tag}-figure`, '#fig-scale');
+      await shoot(page, `${tag}-howto`, 'aside.howto[data-figure="frame"]');
+      await shoot(page, `${tag}-erratum`, 'aside.erratum[data-equation="6.35"]');
+      await shoot(page, `${tag}-arbitrary`, '#sec-6.6');
+      await context.close();
+    }
+  });
+});
+
+describe('theme', () => {
+  it('follows the system when nothing is chosen, and tells the figures', async () => {
+    const { page, context } = await open(1024, { colorScheme: 'dark' });
+    const state = await page.evaluate(() => ({
+      attr: document.documentElement.getAttribute('data-theme'),
+      bg: getComputedStyle(document.body).backgroundColor,
+      figures: [...document.querySelectorAll('tg-figure')].map((f) => f.getAttribute('theme')),
+      pressed: document.querySelector('.theme-toggle')!.getAttribute('aria-pressed'),
+    }));
+    expect(state.attr).toBeNull();
+    expect(state.bg).toBe('rgb(21, 23, 26)');
+    expect(new Set(state.figures)).toEqual(new Set(['dark']));
+    expect(state.pressed).toBe('true');
+    await context.close();
+  });
+
+  it('toggles, is remembered across reloads, and is applied before the first paint', async () => {
+    const { page, context } = await open(1024);
+    expect(await page.evaluate(() => document.documentElement.getAttribute('data-theme'))).toBeNull();
+    await page.click('.theme-toggle');
+    const after = await page.evaluate(() => ({
+      attr: document.documentElement.getAttribute('data-theme'),
+      stored: localStorage.getItem('tg-theme'),
+      figures: [...new Set([...document.querySelectorAll('tg-figure')].map((f) => f.getAttribute('theme')))],
+      pressed: document.querySelector('.theme-toggle')!.getAttribute('aria-pressed'),
+    }));
+    expect(after).toEqual({ attr: 'dark', stored: 'dark', figures: ['dark'], pressed: 'true' });
+    await page.reload({ waitUntil: 'load' });
+    const reloaded = await page.evaluate(() => ({
+      attr: document.documentElement.getAttribute('data-theme'),
+      firstFrame: (window as unknown as { __firstFrameTheme?: string | null }).__firstFrameTheme,
+      bg: getComputedStyle(document.body).backgroundColor,
+    }));
+    expect(reloaded).toEqual({ attr: 'dark', firstFrame: 'dark', bg: 'rgb(21, 23, 26)' });
+    await page.click('.theme-toggle');
+    expect(await page.evaluate(() => [document.documentElement.getAttribute('data-theme'), localStorage.getItem('tg-theme')])).toEqual(['light', 'light']);
+    await context.close();
+  });
+});
+
+describe('step cards and try-links', () => {
+  type Fig = HTMLElement & { state?: Record<string, unknown> };
+
+  it('a step button sets the figure’s step and is marked pressed', async () => {
+    const { page, context, errors } = await open(1440);
+    const card = page.locator('aside.howto[data-figure="frame"]');
+    await card.scrollIntoViewIfNeeded();
+    expect(await card.locator('button.step').first().isEnabled()).toBe(true);
+    await card.locator('button.step[data-step="2"]').click();
+    expect(await card.locator('button.step[data-step="2"]').getAttribute('aria-pressed')).toBe('true');
+    expect(await card.locator('button.step[data-step="1"]').getAttribute('aria-pressed')).toBe('false');
+    expect(await card.locator('li.step-item').nth(1).getAttribute('aria-current')).toBe('step');
+    await page.waitForFunction(() => customElements.get('tg-figure') !== undefined);
+    await page.waitForFunction(() => (document.querySelector('tg-figure[name="frame"]') as Fig).state?.step === 2);
+    // Keyboard: Tab to step 3 and press Enter.
+    await card.locator('button.step[data-step="3"]').focus();
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => (document.querySelector('tg-figure[name="frame"]') as Fig).state?.step === 3);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('a try-link sets the figure’s state from its hash, scrolls to it and focuses it', async () => {
+    const { page, context, errors } = await open(1024);
+    const link = page.locator('a.try[data-figure="scale"]').first();
+    const href = await link.getAttribute('href');
+    await link.scrollIntoViewIfNeeded();
+    await link.click();
+    await page.waitForFunction(() => customElements.get('tg-figure') !== undefined);
+    const wanted = Object.fromEntries(new URLSearchParams(href!.slice(1)));
+    await page.waitForFunction(
+      (w) => {
+        const s = (document.querySelector('tg-figure[name="scale"]') as Fig).state;
+        return !!s && String(s.scale) === w.scale && s.order === w.order;
+      },
+      wanted,
+    );
+    await page.waitForTimeout(600); // the smooth scroll
+    const after = await page.evaluate(() => {
+      const fig = document.querySelector('tg-figure[name="scale"]')!;
+      const r = fig.getBoundingClientRect();
+      return { focused: document.activeElement === fig, visible: r.top < innerHeight && r.bottom > 0, hash: location.hash };
+    });
+    expect(after).toEqual({ focused: true, visible: true, hash: '' });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('print', () => {
+  it('prints the text and each figure’s still with its caption, without the contents or controls', async () => {
+    const { page, context } = await open(1024);
+    await page.emulateMedia({ media: 'print' });
+    const printed = await page.evaluate(() => ({
+      topbar: getComputedStyle(document.querySelector('.topbar')!).display,
+      toc: getComputedStyle(document.querySelector('.toc-side')!).display,
+      still: getComputedStyle(document.querySelector('tg-figure .tg-still')!).display,
+      caption: getComputedStyle(document.querySelector('figure.figure figcaption')!).display,
+      float: getComputedStyle(document.querySelector('figure.figure')!).float,
+    }));
+    expect(printed).toEqual({ topbar: 'none', toc: 'none', still: 'block', caption: 'block', float: 'none' });
+    await shoot(page, 'chapter-print-figure', '#fig-scale');
+    await context.close();
+  });
+});
+
+describe('budgets (the built files)', () => {
+  const html = readFileSync(resolve(DIST, 'index.html'), 'utf8');
+  const linked = (rel: string) => [...html.matchAll(new RegExp(`<link rel="${rel}"[^>]*href="\\./([^"]+)"`, 'g'))].map((m) => m[1]);
+  const gz = (file: string) => gzipSync(readFileSync(resolve(DIST, file))).length;
+
+  it('HTML + CSS of the page ≤ 100 KB gzip', () => {
+    const css = linked('stylesheet');
+    expect(css.length).toBeGreaterThan(0);
+    const total = gzipSync(html).length + css.reduce((s, f) => s + gz(f), 0);
+    console.log(`[budget] HTML + CSS: ${(total / 1024).toFixed(1)} KB gzip`);
+    expect(total).toBeLessThanOrEqual(100 * 1024);
+  });
+
+  it('the entry script with the <tg-figure> definition ≤ 60 KB gzip, and no KaTeX script', () => {
+    const entry = [...html.matchAll(/<script type="module"[^>]*src="\.\/([^"]+)"/g)].map((m) => m[1]);
+    const files = [...entry, ...linked('modulepreload')];
+    const total = files.reduce((s, f) => s + gz(f), 0);
+    console.log(`[budget] entry JS (${files.join(', ')}): ${(total / 1024).toFixed(1)} KB gzip`);
+    expect(total).toBeLessThanOrEqual(60 * 1024);
+    for (const f of readdirSync(resolve(DIST, 'assets')).filter((f) => f.endsWith('.js'))) {
+      expect(readFileSync(resolve(DIST, 'assets', f), 'utf8'), f).not.toMatch(/renderToString|KaTeX parse error/);
+    }
+  });
+
+  it('ships KaTeX fonts as woff2 only, and preloads just the two first-screen faces', () => {
+    const assets = readdirSync(resolve(DIST, 'assets'));
+    expect(assets.filter((f) => /\.(woff|ttf)$/.test(f))).toEqual([]);
+    expect(assets.filter((f) => f.endsWith('.woff2')).length).toBeGreaterThan(10);
+    const preloads = [...html.matchAll(/<link rel="preload" href="\.\/assets\/([^"]+)" as="font" type="font\/woff2" crossorigin>/g)].map((m) => m[1].replace(/-[\w-]{8}\.woff2$/, ''));
+    expect(preloads).toEqual(['KaTeX_Main-Regular', 'KaTeX_Math-Italic']);
+  });
+
+  it('loads nothing from another origin, and runs no inline script', () => {
+    expect(html).not.toMatch(/(src|href)="(https?:)?\/\//);
+    expect(html).not.toMatch(/<script(?![^>]*\bsrc=)[^>]*>/);
+    expect(html).toContain(`<meta http-equiv="Content-Security-Policy" content="default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:">`);
+  });
+});

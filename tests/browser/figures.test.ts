@@ -1,0 +1,288 @@
+// The figures in a real Chromium, on the built chapter and the embed page: mount, one WebGL context, dragging, the
+// keyboard, refused states, lost contexts, no WebGL, and a screenshot of each figure (light and dark) to look at.
+import { mkdirSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
+import { frameMatrix, isSpecialOrthogonal, orthonormalFrame, type Vec3 } from '../../src/math/index.ts';
+import { launchChromium, openPage, scrollThrough, type WatchedPage } from './harness.ts';
+
+const SHOTS = resolve(import.meta.dirname, 'screenshots');
+
+interface Fig extends HTMLElement {
+  state: Record<string, unknown>;
+  status: string;
+  built: boolean;
+  setState(p: unknown): boolean;
+  handlePosition(id: string): { x: number; y: number } | null;
+}
+
+/** Counts WebGL contexts created and lost, by wrapping getContext before any page script runs. */
+const COUNT_CONTEXTS = () => {
+  const w = window as unknown as { __gl: { created: number; lost: number } };
+  w.__gl = { created: 0, lost: 0 };
+  const original = HTMLCanvasElement.prototype.getContext;
+  const seen = new WeakSet<HTMLCanvasElement>();
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    if (ctx && /webgl/i.test(type) && !seen.has(this)) {
+      seen.add(this);
+      w.__gl.created++;
+      this.addEventListener('webglcontextlost', () => w.__gl.lost++);
+    }
+    return ctx;
+  } as typeof original;
+};
+
+async function waitSettled(page: Page, selector: string): Promise<string> {
+  await page.waitForFunction((sel) => {
+    const s = (document.querySelector(sel) as Fig | null)?.status;
+    return s === 'live' || s === 'still' || s === 'error';
+  }, selector, { timeout: 20_000 });
+  return page.evaluate((sel) => (document.querySelector(sel) as Fig).status, selector);
+}
+
+/** The text of the live matrix cells of one MatrixView (by its aria-label), row-major. */
+async function cells(page: Page, selector: string, label: string): Promise<number[]> {
+  return page.evaluate(
+    ([sel, lab]) => {
+      const table = (document.querySelector(sel) as Fig).shadowRoot!.querySelector(`table[aria-label="${lab}"]`)!;
+      return [...table.querySelectorAll('td')].map((td) => Number(td.textContent!.replace('−', '-')));
+    },
+    [selector, label] as const,
+  );
+}
+
+describe('figures on the chapter page', () => {
+  let browser: Browser;
+  let watched: WatchedPage;
+  let page: Page;
+
+  beforeAll(async () => {
+    mkdirSync(SHOTS, { recursive: true });
+    browser = await launchChromium();
+    watched = await openPageWithInit(browser, inject('siteUrl'));
+    page = watched.page;
+  });
+
+  afterAll(async () => {
+    await watched?.close();
+    await browser?.close();
+  });
+
+  it('has all thirteen figures', async () => {
+    const names = await page.evaluate(() => [...document.querySelectorAll('tg-figure')].map((f) => f.getAttribute('name')));
+    expect([...names].sort()).toEqual([...FIGURE_NAMES].sort());
+  });
+
+  it('every figure mounts (live when built, else its still) with no console error or warning', async () => {
+    const results: Record<string, string> = {};
+    for (const name of FIGURE_NAMES) {
+      const sel = `tg-figure[name="${name}"]`;
+      await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
+      const status = await waitSettled(page, sel);
+      const built = await page.evaluate((s) => (document.querySelector(s) as Fig).built, sel);
+      results[name] = `${status}${built ? '' : ' (not built)'}`;
+      expect(status, name).toBe(built ? 'live' : 'still');
+    }
+    console.log('[figures]', JSON.stringify(results));
+    expect(watched.problems).toEqual([]);
+  });
+
+  it('after scrolling the whole chapter: exactly one WebGL context created, none lost', async () => {
+    await scrollThrough(page);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await scrollThrough(page, 60);
+    const gl = await page.evaluate(() => (window as unknown as { __gl: { created: number; lost: number } }).__gl);
+    expect(gl).toEqual({ created: 1, lost: 0 });
+    expect(await page.locator('canvas').count()).toBe(1);
+    expect(watched.problems).toEqual([]);
+  });
+
+  it('dragging the arbitrary-axis handle changes state.axis and the live numbers; the frame stays orthonormal', async () => {
+    const sel = 'tg-figure[name="arbitrary-axis"]';
+    await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
+    expect(await waitSettled(page, sel)).toBe('live');
+    await page.waitForTimeout(200);
+    const before = await page.evaluate((s) => (document.querySelector(s) as Fig).state.axis as Vec3, sel);
+    const cellsBefore = await cells(page, sel, 'R, columns t, u, v');
+    const p = (await page.evaluate((s) => (document.querySelector(s) as Fig).handlePosition('axis'), sel))!;
+    expect(p).not.toBeNull();
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 20; i++) await page.mouse.move(p.x + i * 4, p.y + i * 2);
+    await page.mouse.up();
+    const after = await page.evaluate((s) => (document.querySelector(s) as Fig).state.axis as Vec3, sel);
+    expect(after).not.toEqual(before);
+    expect(Math.hypot(...after)).toBeCloseTo(1, 9);
+    // The handle followed the pointer.
+    const q = (await page.evaluate((s) => (document.querySelector(s) as Fig).handlePosition('axis'), sel))!;
+    expect(Math.hypot(q.x - (p.x + 80), q.y - (p.y + 40))).toBeLessThan(6);
+    // The live numbers are R = [t u v] of the new axis, from src/math, and it is special orthogonal.
+    const f = orthonormalFrame(after);
+    const R = frameMatrix(f.t, f.u, f.v);
+    expect(isSpecialOrthogonal(R)).toBe(true);
+    const shown = await cells(page, sel, 'R, columns t, u, v');
+    expect(shown).not.toEqual(cellsBefore);
+    shown.forEach((x, i) => expect(Math.abs(x - R[i])).toBeLessThanOrEqual(0.005 + 1e-9));
+    const checks = await page.evaluate((s) => (document.querySelector(s) as Fig).shadowRoot!.querySelectorAll('.check .yes').length, sel);
+    expect(checks).toBeGreaterThanOrEqual(2); // RᵀR = I ✓, det R = 1 ✓
+    expect(watched.problems).toEqual([]);
+  });
+
+  it('the keyboard moves the axis (Tab to the handle, arrow keys) and +/− change the angle', async () => {
+    const sel = 'tg-figure[name="arbitrary-axis"]';
+    await page.evaluate((s) => ((document.querySelector(s) as Fig).shadowRoot!.querySelector('.stage') as HTMLElement).focus(), sel);
+    await page.keyboard.press('Tab');
+    const focused = await page.evaluate((s) => (document.querySelector(s) as Fig).shadowRoot!.activeElement?.getAttribute('data-handle'), sel);
+    expect(focused).toBe('axis');
+    const before = await page.evaluate((s) => (document.querySelector(s) as Fig).state, sel);
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowUp');
+    const mid = await page.evaluate((s) => (document.querySelector(s) as Fig).state, sel);
+    expect(mid.axis).not.toEqual(before.axis);
+    await page.keyboard.press('+');
+    const after = await page.evaluate((s) => (document.querySelector(s) as Fig).state, sel);
+    expect(after.angle as number).toBeCloseTo((mid.angle as number) + (5 * Math.PI) / 180, 9);
+    // Up to the pole: the ±y special case, exactly.
+    for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowUp');
+    const pole = await page.evaluate((s) => (document.querySelector(s) as Fig).state.axis, sel);
+    expect(pole).toEqual([0, 1, 0]);
+    const badge = await page.evaluate((s) => (document.querySelector(s) as Fig).shadowRoot!.querySelector('.badge')!.textContent, sel);
+    expect(badge).toMatch(/special case v = \+y/);
+  });
+
+  it('setState with bad values is refused with a visible message, and the last good state stays', async () => {
+    const sel = 'tg-figure[name="arbitrary-axis"]';
+    await page.evaluate((s) => (document.querySelector(s) as Fig).setState({ axis: '1 1 0', angle: '30deg' }), sel);
+    const good = await page.evaluate((s) => (document.querySelector(s) as Fig).state, sel);
+    for (const bad of [{ axis: [0, 0, 0] }, { axis: 'NaN' }, { angle: 'NaN' }, { axis: [1, NaN, 0] }, { axis: 'one two three' }, { angle: {} }, 'junk', null, { nope: 1 }]) {
+      const r = await page.evaluate(
+        ([s, b]) => {
+          const el = document.querySelector(s) as Fig;
+          const ok = el.setState(b);
+          const strip = el.shadowRoot!.querySelector('.strip') as HTMLElement;
+          const box = strip.getBoundingClientRect();
+          return { ok, text: strip.textContent, role: strip.getAttribute('role'), visible: box.height > 10 && getComputedStyle(strip).visibility === 'visible', state: el.state };
+        },
+        [sel, bad] as const,
+      );
+      expect(r.ok, JSON.stringify(bad)).toBe(false);
+      expect(r.role).toBe('alert');
+      expect(r.visible).toBe(true);
+      expect(r.text).toMatch(/Refused/);
+      expect(r.state).toEqual(good);
+    }
+    expect(good.axis).toEqual([1, 1, 0]);
+    expect(good.angle as number).toBeCloseTo(Math.PI / 6, 12);
+    expect(watched.problems).toEqual([]);
+  });
+
+  it('a lost WebGL context shows the stills, and the figures come back when it is restored', async () => {
+    const sel = 'tg-figure[name="arbitrary-axis"]';
+    await page.evaluate(() => {
+      const r = (window as unknown as { __tgRenderer: { gl: { getContext(): WebGL2RenderingContext } } }).__tgRenderer;
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose = r.gl.getContext().getExtension('WEBGL_lose_context')!;
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+    });
+    await page.waitForFunction((s) => (document.querySelector(s) as Fig).status === 'still', sel);
+    await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+    await page.waitForFunction((s) => (document.querySelector(s) as Fig).status === 'live', sel, { timeout: 10_000 });
+    const gl = await page.evaluate(() => (window as unknown as { __gl: { created: number; lost: number } }).__gl);
+    expect(gl.created).toBe(1);
+    expect(gl.lost).toBe(1);
+    // three.js logs the loss and the restore with console.log (not a warning).
+    expect(watched.problems).toEqual([]);
+  });
+});
+
+async function openPageWithInit(browser: Browser, url: string): Promise<WatchedPage> {
+  // Like harness.openPage, with the context counter installed before the page's scripts.
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  await context.addInitScript(COUNT_CONTEXTS);
+  const page = await context.newPage();
+  const problems: string[] = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'error' || msg.type() === 'warning') problems.push(`console.${msg.type()}: ${msg.text()}`);
+  });
+  page.on('pageerror', (error) => problems.push(`uncaught: ${error.message}`));
+  await page.goto(url, { waitUntil: 'load' });
+  return { page, problems, close: () => context.close() };
+}
+
+describe('each figure on the embed page, light and dark (screenshots for people to look at)', () => {
+  let browser: Browser;
+  beforeAll(async () => {
+    mkdirSync(SHOTS, { recursive: true });
+    browser = await launchChromium();
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+
+  for (const theme of ['light', 'dark'] as const) {
+    it(`${theme}: every figure mounts with no console problem; screenshots written`, async () => {
+      for (const width of [760, 360]) {
+        const w = await openPage(browser, 'about:blank', { viewport: { width, height: 1100 }, colorScheme: theme });
+        for (const name of FIGURE_NAMES) {
+          await w.page.goto('about:blank');
+          await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
+          const status = await waitSettled(w.page, 'tg-figure');
+          const built = await w.page.evaluate(() => (document.querySelector('tg-figure') as Fig).built);
+          expect(status, name).toBe(built ? 'live' : 'still');
+          await w.page.waitForTimeout(250);
+          await w.page.locator('tg-figure').screenshot({ path: resolve(SHOTS, `${name}-${theme}-${width}.png`) });
+        }
+        expect(w.problems).toEqual([]);
+        await w.close();
+      }
+    });
+  }
+
+  it('the reserved height holds: nothing below a figure moves when its numbers fill in', async () => {
+    for (const width of [760, 360]) {
+      const w = await openPage(browser, 'about:blank', { viewport: { width, height: 1100 } });
+      for (const name of FIGURE_NAMES) {
+        await w.page.goto('about:blank');
+        await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
+        const before = await w.page.evaluate(() => document.querySelector('tg-figure')!.getBoundingClientRect().height);
+        await waitSettled(w.page, 'tg-figure');
+        await w.page.waitForTimeout(100);
+        const after = await w.page.evaluate(() => document.querySelector('tg-figure')!.getBoundingClientRect().height);
+        expect(after, `${name} at ${width}px`).toBeCloseTo(before, 0);
+      }
+      await w.close();
+    }
+  });
+});
+
+describe('no WebGL', () => {
+  it('a figure shows its still picture and its numbers, and says why', async () => {
+    const browser = await launchChromium({ args: ['--disable-webgl', '--disable-webgl2', '--disable-3d-apis'] });
+    try {
+      const w = await openPage(browser, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      expect(await waitSettled(w.page, 'tg-figure')).toBe('still');
+      const r = await w.page.evaluate(() => {
+        const root = document.querySelector('tg-figure')!.shadowRoot!;
+        const still = root.querySelector('.own-still') as HTMLImageElement | null;
+        return {
+          notice: root.querySelector('.strip')!.textContent,
+          cells: root.querySelectorAll('td').length,
+          stillShown: !!still && still.complete && still.naturalWidth === 800,
+        };
+      });
+      expect(r.notice).toMatch(/No 3-D view/);
+      expect(r.cells).toBeGreaterThanOrEqual(64);
+      expect(r.stillShown).toBe(true);
+      // The keyboard still moves the axis, and the numbers follow.
+      await w.page.evaluate(() => (document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage') as HTMLElement).focus());
+      const before = await w.page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
+      await w.page.keyboard.press('ArrowLeft');
+      expect(await w.page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis)).not.toEqual(before);
+      await w.close();
+    } finally {
+      await browser.close();
+    }
+  });
+});
