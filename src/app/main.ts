@@ -5,6 +5,7 @@ import { initTheme } from './theme.ts';
 import { initToc } from './toc.ts';
 import { initEquations } from './equations.ts';
 import { initFigureLinks } from './figures.ts';
+import { initShare } from './share.ts';
 
 // The <tg-figure> element (src/embed/define.ts, owned by the figure code). A glob, so the page still builds
 // while that file does not exist; eager, so the element and its stylesheet come with this entry.
@@ -14,3 +15,4 @@ initTheme();
 initToc();
 initEquations();
 initFigureLinks();
+initShare();

@@ -47,6 +47,7 @@ function applyHash(): void {
   delete partial.theme;
   const name = parsed.figure ?? (figureName ?? 'arbitrary-axis');
   if (!parsed.ok) showPageError(`${parsed.message} Showing ${parsed.figure ? 'the default state' : `the “${name}” figure`} instead. Figures: ${FIGURE_NAMES.join(', ')}.`);
+  else document.querySelector('.embed-error')?.remove();
   if (!figure || name !== figureName) {
     figure = mount(name, theme);
     figureName = name;
@@ -54,17 +55,21 @@ function applyHash(): void {
   } else if (theme) figure.setAttribute('theme', theme);
   if (parsed.ok || parsed.figure) {
     // Field by field, so one hostile value is refused (with the figure's visible message) and the rest still apply.
-    for (const [key, value] of Object.entries(partial)) figure.setState({ [key]: value });
+    const refused: [string, string][] = [];
+    for (const [key, value] of Object.entries(partial)) if (!figure.setState({ [key]: value })) refused.push([key, value]);
+    // A later good field clears the figure's message; ask again for the refused ones so their message is what shows.
+    if (refused.length) figure.setState(Object.fromEntries(refused));
   }
 }
 
 addEventListener('hashchange', applyHash);
 applyHash();
 
-// Height → parent (our own protocol and Canvas LMS's), whenever the document's size changes.
+// Height → parent (our own protocol and Canvas LMS's), whenever the document's size changes. The content's height, not
+// scrollHeight (which is never less than the frame's own height, so a frame could grow but never shrink).
 let lastHeight = 0;
 new ResizeObserver(() => {
-  const height = Math.ceil(document.documentElement.scrollHeight);
+  const height = Math.ceil(document.documentElement.getBoundingClientRect().height);
   if (height === lastHeight) return;
   lastHeight = height;
   post({ type: 'tg:resize', height });
@@ -73,6 +78,7 @@ new ResizeObserver(() => {
 
 // Messages from the parent: only { type: 'tg:set-state', state: {…} } is understood; anything else is ignored.
 addEventListener('message', (event: MessageEvent) => {
+  if (event.source !== window.parent || window.parent === window) return; // only the page that frames us
   const data: unknown = event.data;
   if (!data || typeof data !== 'object' || (data as { type?: unknown }).type !== 'tg:set-state') return;
   const state = (data as { state?: unknown }).state;

@@ -10,7 +10,10 @@ export const STYLES = `
 :host { display: block; margin: 1.5rem 0; font: 15px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; text-align: start; }
 :host([hidden]) { display: none; }
 * { box-sizing: border-box; }
-.fig { ${vars(PALETTES.light)} color-scheme: light; background: var(--bg); color: var(--fg);
+/* all: initial cuts every inherited property the host page sets on <tg-figure> (font-size, letter-spacing, white-space,
+   text-transform, …) so a course theme's "* { … }" cannot reach the figure; the figure's own type is set again here. */
+.fig { all: initial; display: block; box-sizing: border-box; font: 15px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
+  text-align: start; ${vars(PALETTES.light)} color-scheme: light; background: var(--bg); color: var(--fg);
   border: 1px solid var(--border); border-radius: 8px; overflow: hidden; container: fig / inline-size; --cell-w: 3.3em; }
 .fig[data-theme="dark"] { ${vars(PALETTES.dark)} color-scheme: dark; }
 .stage { position: relative; width: 100%; aspect-ratio: var(--aspect, 4 / 3); background: var(--stage);
@@ -37,7 +40,7 @@ export const STYLES = `
 .handle[hidden] { display: none; }
 .tools { position: absolute; top: 6px; right: 6px; z-index: 3; display: flex; gap: 4px; }
 .tools button { font: 12px/1 system-ui, sans-serif; padding: 5px 8px; }
-.strip { min-height: 2.9em; max-height: 2.9em; overflow: hidden; padding: 0.3em 0.75rem; font-size: 0.85em; line-height: 1.15;
+.strip { min-height: 2.9em; max-height: 2.9em; overflow: hidden; padding: 0.3em 12px; font-size: 0.85em; line-height: 1.15;
   color: var(--muted); border-top: 1px solid var(--border); display: flex; align-items: center; gap: 0.5em; }
 .strip .msg { display: -webkit-box; -webkit-line-clamp: 2; -webkit-box-orient: vertical; overflow: hidden; }
 .strip.alert { color: var(--warn); font-weight: 600; }
@@ -62,7 +65,7 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .readout { display: inline-block; min-width: 3.2em; text-align: end; font-variant-numeric: tabular-nums; }
 .m { font-family: Georgia, "Times New Roman", serif; font-style: italic; }
 .m b { font-style: normal; }
-.row { display: flex; flex-wrap: wrap; align-items: center; gap: 0.35rem 0.6rem; margin: 0.25rem 0; }
+.row { display: flex; flex-wrap: wrap; align-items: center; gap: 5.6px 9.6px; margin: 4px 0; } /* px, not rem: rem is the HOST page's root size */
 .op { font-family: Georgia, serif; font-size: 1.1em; }
 .matrix-wrap { display: inline-flex; align-items: center; gap: 0.3em; }
 .matrix-caption { font-family: Georgia, "Times New Roman", serif; font-style: italic; white-space: nowrap; }
@@ -80,6 +83,9 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .matrix-heads .head { width: var(--cell-w, 3.3em); text-align: end; padding: 0 0.25em; font: italic 700 1em/1.2 Georgia, serif; }
 .matrix-heads b { font-style: normal; }
 .matrix-wrap.dim { opacity: 0.4; }
+.matrix-wrap.current .bracket::before, .matrix-wrap.current .bracket::after { border-color: var(--accent); border-width: 2.5px; }
+.matrix-wrap.current .matrix-caption { color: var(--accent); font-weight: 700; }
+.label sub { font-size: 0.7em; }
 .key-t { color: var(--t); } .key-u { color: var(--u); } .key-v { color: var(--v); }
 .key-x { color: var(--x); } .key-y { color: var(--y); } .key-z { color: var(--z); }
 .check { display: inline-flex; gap: 0.35em; align-items: baseline; white-space: nowrap; }

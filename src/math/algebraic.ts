@@ -4,7 +4,7 @@ import type { Mat4, Vec3 } from './types.ts';
 import { rotationZ } from './axis-rotations.ts';
 import { orthonormalFrame } from './frame.ts';
 import { multiply, transpose4 } from './mat4.ts';
-import { rotationEntries } from './rodrigues.ts';
+import { rotationEntries4 } from './rodrigues.ts';
 import { unitAxis } from './vec3.ts';
 
 const FRAME_TOL = 1e-9;
@@ -21,13 +21,13 @@ export function frameMatrix(t: Vec3, u: Vec3, v: Vec3): Mat4 {
   checkVec3('frameMatrix', 't', t);
   checkVec3('frameMatrix', 'u', u);
   checkVec3('frameMatrix', 'v', v);
-  const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  const checks: [string, number][] = [
-    ['t · t − 1', dot(t, t) - 1], ['u · u − 1', dot(u, u) - 1], ['v · v − 1', dot(v, v) - 1],
-    ['t · u', dot(t, u)], ['u · v', dot(u, v)], ['v · t', dot(v, t)],
-  ];
-  for (const [what, e] of checks) {
-    if (!(Math.abs(e) <= FRAME_TOL)) fail('frameMatrix', '⟨t, u, v⟩', `must be orthonormal (${what} = ${e})`, [t, u, v].map((w) => `[${w.join(', ')}]`).join(' '));
+  const tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2] - 1, uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2] - 1;
+  const vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - 1, tu = t[0] * u[0] + t[1] * u[1] + t[2] * u[2];
+  const uv = u[0] * v[0] + u[1] * v[1] + u[2] * v[2], vt = v[0] * t[0] + v[1] * t[1] + v[2] * t[2];
+  if (!(Math.max(Math.abs(tt), Math.abs(uu), Math.abs(vv), Math.abs(tu), Math.abs(uv), Math.abs(vt)) <= FRAME_TOL)) {
+    const checks: [string, number][] = [['t · t − 1', tt], ['u · u − 1', uu], ['v · v − 1', vv], ['t · u', tu], ['u · v', uv], ['v · t', vt]];
+    const [what, e] = checks.find(([, x]) => !(Math.abs(x) <= FRAME_TOL)) as [string, number];
+    fail('frameMatrix', '⟨t, u, v⟩', `must be orthonormal (${what} = ${e})`, [t, u, v].map((w) => `[${w.join(', ')}]`).join(' '));
   }
   const c0 = t[1] * u[2] - t[2] * u[1], c1 = t[2] * u[0] - t[0] * u[2], c2 = t[0] * u[1] - t[1] * u[0];
   const h = Math.max(Math.abs(c0 - v[0]), Math.abs(c1 - v[1]), Math.abs(c2 - v[2]));
@@ -80,8 +80,42 @@ export function rotationAboutAxisByFrames(theta: number, v: Vec3): Mat4 {
  * @equation 6.64
  */
 export function rotationAboutAxis(theta: number, v: Vec3): Mat4 {
-  if (typeof theta !== 'number' || !Number.isFinite(theta)) checkNumber('rotationAboutAxis', 'angle θ', theta);
-  const w = unitAxis('rotationAboutAxis', 'axis v', v);
-  const q = rotationEntries(Math.cos(theta), Math.sin(theta), w[0], w[1], w[2]);
-  return [q[0], q[1], q[2], 0, q[3], q[4], q[5], 0, q[6], q[7], q[8], 0, 0, 0, 0, 1];
+  if (typeof theta !== 'number' || !(theta - theta === 0)) checkNumber('rotationAboutAxis', 'angle θ', theta);
+  if (!Array.isArray(v) || v.length !== 3) unitAxis('rotationAboutAxis', 'axis v', v); // throws
+  // The hot path, inlined: unitize (as `unitAxis`), then `rotationEntries4` (see rodrigues.ts for the compensation).
+  let x = v[0], y = v[1], z = v[2];
+  const ax = Math.abs(x), ay = Math.abs(y), az = Math.abs(z);
+  const m = ax > ay ? (ax > az ? ax : az) : ay > az ? ay : az;
+  if (!(m > 2 ** -500 && m < 2 ** 500 && ax === ax && ay === ay && az === az)) {
+    // zero, NaN or infinite (throws), or extreme lengths (rescaled first)
+    const w = unitAxis('rotationAboutAxis', 'axis v', v);
+    return rotationEntries4(Math.cos(theta), Math.sin(theta), w[0], w[1], w[2]);
+  }
+  // 1/n then three products: the direction is the same as three divisions, the length is compensated below
+  const r = 1 / Math.sqrt(x * x + y * y + z * z);
+  x *= r;
+  y *= r;
+  z *= r;
+  // d = w·w − 1, with the largest component L taken as (L − 1)(L + 1) so nothing cancels (see `unitDefect`)
+  let d: number;
+  if (m === ax) {
+    const L = Math.abs(x);
+    d = (L - 1) * (L + 1) + (y * y + z * z);
+  } else if (m === ay) {
+    const L = Math.abs(y);
+    d = (L - 1) * (L + 1) + (x * x + z * z);
+  } else {
+    const L = Math.abs(z);
+    d = (L - 1) * (L + 1) + (x * x + y * y);
+  }
+  const c = Math.cos(theta);
+  let s = Math.sin(theta);
+  let k = 1 - c;
+  const kErr = 1 - k - c;
+  k = k - k * d + kErr;
+  s = s - (s * d) / 2;
+  const kx = k * x, ky = k * y, kz = k * z;
+  const sx = s * x, sy = s * y, sz = s * z;
+  const kxy = kx * y, kxz = kx * z, kyz = ky * z;
+  return [c + kx * x, kxy - sz, kxz + sy, 0, kxy + sz, c + ky * y, kyz - sx, 0, kxz - sy, kyz + sx, c + kz * z, 0, 0, 0, 0, 1];
 }

@@ -2,6 +2,11 @@
 import { checkMat4, checkResultFinite, checkVec4, fail } from './errors.ts';
 import type { Mat4, Vec4 } from './types.ts';
 
+/** Σ entries: finite iff every entry is finite, unless the sum itself overflows (then the caller checks entry by entry). */
+function sum16(m: Mat4): number {
+  return m[0] + m[1] + m[2] + m[3] + m[4] + m[5] + m[6] + m[7] + m[8] + m[9] + m[10] + m[11] + m[12] + m[13] + m[14] + m[15];
+}
+
 /** The 4×4 identity I. */
 export function identity4(): Mat4 {
   return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
@@ -12,8 +17,10 @@ export function identity4(): Mat4 {
  * @equation 6.1
  */
 export function transform(M: Mat4, X: Vec4): Vec4 {
-  checkMat4('transform', 'M', M);
-  checkVec4('transform', 'X', X);
+  if (M == null || X == null || M.length !== 16 || X.length !== 4) {
+    checkMat4('transform', 'M', M);
+    checkVec4('transform', 'X', X);
+  }
   const x = X[0], y = X[1], z = X[2], w = X[3];
   const out: Vec4 = [
     M[0] * x + M[1] * y + M[2] * z + M[3] * w,
@@ -21,7 +28,13 @@ export function transform(M: Mat4, X: Vec4): Vec4 {
     M[8] * x + M[9] * y + M[10] * z + M[11] * w,
     M[12] * x + M[13] * y + M[14] * z + M[15] * w,
   ];
-  checkResultFinite('transform', out);
+  const t = out[0] + out[1] + out[2] + out[3];
+  if (!(t - t === 0)) {
+    // a non-finite entry of M or X makes a result entry non-finite (NaN · anything and ∞ · 0 are NaN)
+    checkMat4('transform', 'M', M);
+    checkVec4('transform', 'X', X);
+    checkResultFinite('transform', out);
+  }
   return out;
 }
 
@@ -31,8 +44,12 @@ export function transform(M: Mat4, X: Vec4): Vec4 {
  * @equation 6.1
  */
 export function multiply(A: Mat4, B: Mat4): Mat4 {
-  checkMat4('multiply', 'A', A);
-  checkMat4('multiply', 'B', B);
+  // Cheap guard here; a NaN, infinite or missing entry in A or B always makes an entry of the product non-finite,
+  // and then the full checks below name the bad argument.
+  if (A == null || B == null || A.length !== 16 || B.length !== 16) {
+    checkMat4('multiply', 'A', A);
+    checkMat4('multiply', 'B', B);
+  }
   const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3];
   const a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7];
   const a8 = A[8], a9 = A[9], a10 = A[10], a11 = A[11];
@@ -59,7 +76,12 @@ export function multiply(A: Mat4, B: Mat4): Mat4 {
     a12 * b2 + a13 * b6 + a14 * b10 + a15 * b14,
     a12 * b3 + a13 * b7 + a14 * b11 + a15 * b15,
   ];
-  checkResultFinite('multiply', out);
+  const sum = sum16(out);
+  if (!(sum - sum === 0)) {
+    checkMat4('multiply', 'A', A);
+    checkMat4('multiply', 'B', B);
+    checkResultFinite('multiply', out);
+  }
   return out;
 }
 

@@ -73,9 +73,10 @@ export function unitAxis(fn: string, arg: string, v: unknown): Vec3 {
   }
   const w = v as ArrayLike<number>;
   let x = w[0] as number, y = w[1] as number, z = w[2] as number;
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  // NaN components make m NaN; Infinity makes m Infinity; zero vector makes m 0.
-  if (!(m > 0 && m < Infinity) || typeof x !== 'number' || typeof y !== 'number' || typeof z !== 'number') {
+  const ax = Math.abs(x), ay = Math.abs(y), az = Math.abs(z);
+  const m = ax > ay ? (ax > az ? ax : az) : ay > az ? ay : az;
+  // NaN components fail every comparison; Infinity fails m < Infinity; the zero vector fails m > 0; so do non-numbers.
+  if (!(m > 0 && m < Infinity && ax === ax && ay === ay && az === az) || typeof x !== 'number' || typeof y !== 'number' || typeof z !== 'number') {
     fail(fn, arg, 'must be a finite non-zero vector', v);
   }
   if (m > SAFE_MAX || m < SAFE_MIN) {

@@ -353,11 +353,14 @@ export class Kit {
     el.className = 'label';
     el.setAttribute('aria-hidden', 'true');
     el.style.color = `var(--${color})`;
-    // Single-letter vector names are bold upright (the chapter's notation); the rest stays italic.
-    if (/^[a-z]$/.test(text)) {
-      const b = document.createElement('b');
-      b.textContent = text;
-      el.append(b);
+    // Vector names are bold upright (the chapter's notation): 'v', "v′", 'v_yz' (subscript), 'y×v'.
+    const m = /^([a-z])(′?)(?:_(\w+))?$/.exec(text);
+    const cross = /^([a-z])×([a-z])$/.exec(text);
+    if (m) {
+      el.append(Object.assign(document.createElement('b'), { textContent: m[1] }), m[2]);
+      if (m[3]) el.append(Object.assign(document.createElement('sub'), { textContent: m[3] }));
+    } else if (cross) {
+      el.append(Object.assign(document.createElement('b'), { textContent: cross[1] }), ' × ', Object.assign(document.createElement('b'), { textContent: cross[2] }));
     } else el.textContent = text;
     this.overlay.append(el);
     const label = new Label(el);

@@ -35,7 +35,7 @@ let sink = 0; // results feed this so nothing is optimized away
 interface Contender { readonly name: string; readonly opsPerCall: number; readonly run: () => void }
 interface Work { readonly title: string; readonly unit: string; readonly contenders: readonly Contender[]; readonly gate?: number }
 
-const ITER = 20_000;
+const ITER = 50_000;
 const glOut = mat4.create();
 const tOut = new THREE.Matrix4();
 const tAxis = new THREE.Vector3();
@@ -82,10 +82,19 @@ function median(xs: number[]): number {
   return s.length % 2 ? (s[m] as number) : ((s[m - 1] as number) + (s[m] as number)) / 2;
 }
 
+// CPU time of this process (user + system), not wall time: on a shared machine wall time also counts the time this
+// process spent waiting for a core. Each sample is one call of run() (several milliseconds of work).
+const CLOCK = process.env.BENCH_CLOCK === 'wall' ? 'wall' : 'cpu';
 function time(c: Contender): number {
-  const t0 = process.hrtime.bigint();
+  if (CLOCK === 'wall') {
+    const t0 = process.hrtime.bigint();
+    c.run();
+    return Number(process.hrtime.bigint() - t0) / c.opsPerCall;
+  }
+  const t0 = process.cpuUsage();
   c.run();
-  return Number(process.hrtime.bigint() - t0) / c.opsPerCall;
+  const d = process.cpuUsage(t0);
+  return ((d.user + d.system) * 1000) / c.opsPerCall;
 }
 
 const results: { work: Work; medians: number[] }[] = [];
@@ -104,7 +113,7 @@ for (const work of works) {
 
 const cpu = cpus()[0]?.model ?? 'unknown CPU';
 console.log(`src/math vs gl-matrix ${'3.4'} vs three.js r${THREE.REVISION} — Node ${process.version}, ${cpu} (${cpus().length} logical CPUs), ${process.platform}/${process.arch}`);
-console.log(`${ROUNDS} interleaved rounds per work (medians shown); (a), (b): ${ITER} ops per round over ${POOL} inputs; (c): ${NPOINTS} points per round.\n`);
+console.log(`${ROUNDS} interleaved rounds per work (medians shown), timed by ${CLOCK === 'cpu' ? 'process CPU time (BENCH_CLOCK=wall for wall time)' : 'wall time'}; (a), (b): ${ITER} ops per round over ${POOL} inputs; (c): ${NPOINTS} points per round.\n`);
 let failed = false;
 for (const { work, medians } of results) {
   const gl = medians[work.contenders.findIndex((c) => c.name.startsWith('gl-matrix'))] as number;

@@ -7,7 +7,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
 import { launchChromium, scrollThrough } from './harness.ts';
 
-const DIST = resolve(import.meta.dirname, '../../dist');
+const DIST = process.env.TG_DIST ?? resolve(import.meta.dirname, '../../dist'); // what global-setup built
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 const AXE = readFileSync(resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js'), 'utf8');
 const WIDTHS = [320, 1440] as const;
@@ -136,12 +136,12 @@ describe.each(WIDTHS)('at %i px', (width) => {
       await page.evaluate((t) => document.documentElement.setAttribute('data-theme', t), theme);
       await page.evaluate(AXE);
       const result = await page.evaluate(() =>
-        (window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<{ violations: Array<{ id: string; impact: string; nodes: Array<{ target: string[] }> }> }> } }).axe.run(
+        (window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<{ violations: Array<{ id: string; impact: string; nodes: Array<{ target: string[]; failureSummary?: string }> }> }> } }).axe.run(
           { exclude: [['tg-figure']] }, // the figure element is tested with the figures
           { runOnly: ['wcag2a', 'wcag2aa', 'wcag21aa', 'best-practice'] },
         ),
       );
-      const found = result.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+      const found = result.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => `${n.target.join(' ')} — ${n.failureSummary ?? ''}`).join(' | ')}`);
       expect(found, `${theme} theme`).toEqual([]);
     }
     await context.close();
@@ -156,7 +156,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
       await shoot(page, `${tag}-figure`, '#fig-scale');
       await shoot(page, `${tag}-howto`, 'aside.howto[data-figure="frame"]');
       await shoot(page, `${tag}-erratum`, 'aside.erratum[data-equation="6.35"]');
-      await shoot(page, `${tag}-arbitrary`, '#sec-6.6');
+      await shoot(page, `${tag}-arbitrary`, '[id="sec-6.6"]');
       await context.close();
     }
   });

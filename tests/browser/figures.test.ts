@@ -204,7 +204,9 @@ async function openPageWithInit(browser: Browser, url: string): Promise<WatchedP
   const page = await context.newPage();
   const problems: string[] = [];
   page.on('console', (msg) => {
-    if (msg.type() === 'error' || msg.type() === 'warning') problems.push(`console.${msg.type()}: ${msg.text()}`);
+    // The browser's own favicon probe belongs to the page shell, not to a figure (the chapter tests own it).
+    if (msg.location().url.endsWith('/favicon.ico')) return;
+    if (msg.type() === 'error' || msg.type() === 'warning') problems.push(`console.${msg.type()}: ${msg.text()} (${msg.location().url})`);
   });
   page.on('pageerror', (error) => problems.push(`uncaught: ${error.message}`));
   await page.goto(url, { waitUntil: 'load' });

@@ -1,0 +1,308 @@
+// Cayley's formula (6.48)–(6.51): drag any v (zero allowed); 𝕏_v, Q = (I + 𝕏_v)(I − 𝕏_v)⁻¹ and the F turned by Q update
+// live, the angle 2·atan‖v‖ is checked against (6.50), and the corrected inverse (Q − I)(Q + I)⁻¹ gives v back.
+import {
+  cayley,
+  cayleyAngle,
+  crossMatrix,
+  determinant3,
+  dot,
+  homogeneous3,
+  identity4,
+  inverseCayley,
+  length,
+  maxAbsDiff,
+  rotationAboutAxis,
+  rotationError,
+  transform,
+  transform3,
+  unitize,
+  type Mat3,
+  type Mat4,
+  type Vec3,
+} from '../../math/index.ts';
+import { defineFigure } from '../contract.ts';
+import { fmt, h, liveText, slider } from '../../embed/dom.ts';
+import { MatrixView } from '../../embed/matrix-view.ts';
+import { tube } from '../axis-rotations/tube.ts';
+import { schema } from './state.ts';
+
+interface State {
+  readonly v: Vec3;
+  readonly [k: string]: unknown;
+}
+
+interface Derived {
+  v: Vec3;
+  /** ‖v‖ and v·v. */
+  n: number;
+  vv: number;
+  /** 𝕏_v (6.48), I + 𝕏_v, I − 𝕏_v, Q (6.49) and Q as a homogeneous 4×4 for the scene. */
+  X: Mat3;
+  Q: Mat3;
+  Q4: Mat4;
+  /** θ = 2 atan‖v‖ (cayleyAngle) and the literal (6.50) arccos((1 − v·v)/(1 + v·v)). */
+  theta: number;
+  thetaArccos: number;
+  /** det(I − 𝕏_v) = 1 + v·v: the inverse in (6.49) always exists. */
+  detIminusX: number;
+  /** max |QᵀQ − I|, |det Q − 1|, max |Q v − v| and max |Q − R(θ, v̂)| (6.64). */
+  orth: number;
+  detErr: number;
+  axisErr: number;
+  matchR: number;
+  /** The round trip: v′ from the corrected (6.51), or the reason it failed; max |v′ − v|. */
+  back: Vec3 | null;
+  backError: number;
+  backFail: string;
+  /** det(I − Q) (the printed (6.51) needs its inverse: always 0) and det(Q + I) (the corrected one: 8/(1 + v·v)). */
+  detBook: number;
+  detFixed: number;
+  /** The F corner's path about v̂ from 0 to θ (flat), and where the θ label goes. */
+  arc: Float64Array;
+  thetaAt: Vec3;
+}
+
+const DEG = Math.PI / 180;
+const ARC_POINTS = 61;
+const F_AT: Vec3 = [0.2, 0.12, 0.0];
+const F_SIZE = 0.55;
+const F_CORNER = [F_AT[0] + F_SIZE * 0.85, F_AT[1] + F_SIZE, F_AT[2], 1] as const;
+const LINE_HALF = 2.4;
+/** The length slider: position p in 0…1000 ↦ ‖v‖ = 20 (p/1000)² (fine steps near 0 and 1, reaches 20 = 174°). */
+const LEN_MAX = 20;
+const toLen = (p: number) => LEN_MAX * (p / 1000) ** 2;
+const toPos = (len: number) => Math.round(1000 * Math.sqrt(Math.min(len, LEN_MAX) / LEN_MAX));
+
+const fmtVec = (v: ArrayLike<number>) => `(${fmt(v[0])}, ${fmt(v[1])}, ${fmt(v[2])})`;
+const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** A small non-negative number: "0", "0.25", or "2.2 × 10⁻¹⁶". */
+function fmtSmall(x: number): string {
+  if (x === 0) return '0';
+  if (x >= 5e-3) return fmt(x);
+  const e = Math.floor(Math.log10(x));
+  return `${(x / 10 ** e).toFixed(1)} × 10⁻${[...String(-e)].map((c) => SUP[Number(c)]).join('')}`;
+}
+const fmtAngle = (rad: number) => `${fmt(rad / DEG, 2)}°`;
+/** I + s M for a 3×3 M. */
+const plusI = (M: Mat3, s: number): Mat3 => [1 + s * M[0], s * M[1], s * M[2], s * M[3], 1 + s * M[4], s * M[5], s * M[6], s * M[7], 1 + s * M[8]];
+
+function math(...parts: (string | [string] | Node)[]): HTMLElement {
+  const el = h('span', { class: 'm' });
+  for (const p of parts) el.append(Array.isArray(p) ? h('b', {}, p[0]) : p);
+  return el;
+}
+/** 𝕏 with a bold subscript v. */
+const Xv = () => h('span', {}, '𝕏', h('sub', {}, h('b', {}, 'v')));
+
+export default defineFigure<State, Derived>({
+  schema,
+  handles: [{ id: 'v', field: 'v', kind: 'free', label: 'Tip of the vector v', radius: 2.6 }],
+
+  derive(s) {
+    const v = s.v;
+    const n = length(v);
+    const vv = dot(v, v);
+    const X = crossMatrix(v);
+    const Q = cayley(v);
+    const Q4 = homogeneous3(Q);
+    const theta = cayleyAngle(v);
+    const thetaArccos = Math.acos((1 - vv) / (1 + vv));
+    const err = rotationError(Q);
+    const axisErr = maxAbsDiff(transform3(Q, v), v);
+    const matchR = n > 0 ? maxAbsDiff(Q4, rotationAboutAxis(theta, v)) : maxAbsDiff(Q4, identity4());
+    let back: Vec3 | null = null;
+    let backFail = '';
+    try {
+      back = inverseCayley(Q);
+    } catch (e) {
+      backFail = (e as Error).message;
+    }
+    const backError = back ? maxAbsDiff(back, v) : NaN;
+    const arc = new Float64Array(ARC_POINTS * 3);
+    let thetaAt: Vec3 = [0, 0, 0];
+    if (n > 0) {
+      const u = unitize(v);
+      for (let i = 0; i < ARC_POINTS; i++) {
+        const p = transform(rotationAboutAxis((theta * i) / (ARC_POINTS - 1), v), F_CORNER);
+        arc[3 * i] = p[0];
+        arc[3 * i + 1] = p[1];
+        arc[3 * i + 2] = p[2];
+      }
+      const mid = transform(rotationAboutAxis(theta / 2, v), F_CORNER);
+      const k = mid[0] * u[0] + mid[1] * u[1] + mid[2] * u[2];
+      const radial: Vec3 = [mid[0] - k * u[0], mid[1] - k * u[1], mid[2] - k * u[2]];
+      const r = length(radial);
+      const out = r > 1e-9 ? 0.16 / r : 0;
+      thetaAt = [mid[0] + radial[0] * out, mid[1] + radial[1] * out, mid[2] + radial[2] * out];
+    }
+    return {
+      v,
+      n,
+      vv,
+      X,
+      Q,
+      Q4,
+      theta,
+      thetaArccos,
+      detIminusX: determinant3(plusI(X, -1)),
+      orth: err.orthogonality,
+      detErr: err.determinant,
+      axisErr,
+      matchR,
+      back,
+      backError,
+      backFail,
+      detBook: determinant3(plusI(Q, -1).map((x) => -x) as unknown as Mat3),
+      detFixed: determinant3(plusI(Q, 1).map((x, i) => (i % 4 === 0 ? x - 1 : x) + (i % 4 === 0 ? 1 : 0)) as unknown as Mat3),
+      arc,
+      thetaAt,
+    };
+  },
+
+  describe(_s, d) {
+    if (d.n === 0) {
+      return 'v = (0, 0, 0): 𝕏_v = 0, so Q = (I + 0)(I − 0)⁻¹ = I, the identity; θ = 2 atan 0 = 0°. The round trip gives v = 0 back.';
+    }
+    const trip = d.back ? `The round trip (Q − I)(Q + I)⁻¹ gives back v = ${fmtVec(d.back)}.` : `The round trip fails: ${d.backFail}`;
+    return `v = ${fmtVec(d.v)}, ‖v‖ = ${fmt(d.n)}. Q turns the F by θ = 2 atan‖v‖ = ${fmtAngle(d.theta)} about the line through v, counter-clockwise seen from its tip; (6.50) arccos((1 − v·v)/(1 + v·v)) gives ${fmtAngle(d.thetaArccos)}. det(I − 𝕏_v) = 1 + v·v = ${fmt(d.detIminusX)}, so the inverse exists. ${trip}`;
+  },
+
+  panel(ctx) {
+    let dir: Vec3 = [0, 0, 1]; // the last non-zero direction of v (the length controls keep it)
+    const setLength = (len: number) => ctx.setState({ v: [dir[0] * len, dir[1] * len, dir[2] * len] });
+    const len = slider({
+      label: h('span', {}, '‖', h('b', {}, 'v'), '‖'),
+      min: 0,
+      max: 1000,
+      step: 1,
+      value: toPos(length(ctx.getState().v)),
+      format: (p) => fmt(toLen(p)),
+      onInput: (p) => setLength(toLen(p)),
+    });
+    const demos = h('span', { class: 'row', role: 'group', 'aria-label': 'One-click lengths (the direction stays)' });
+    const demo = (text: Node | string, title: string, l: number) => {
+      const b = h('button', { type: 'button', title }, text);
+      b.addEventListener('click', () => setLength(l));
+      demos.append(b);
+    };
+    demo(math(['v'], ' = 0 → I'), 'The zero vector: Q is the identity, θ = 0', 0);
+    demo(math('‖', ['v'], '‖ = 1 → 90°'), 'A unit vector: θ = arccos 0 = 90°', 1);
+    demo(math('‖', ['v'], '‖ = 3 → 143°'), 'θ = 2 atan 3 ≈ 143.13°', 3);
+    demo(math('‖', ['v'], '‖ = 20 → 174°'), 'A long v: θ = 2 atan 20 ≈ 174.28°, creeping toward 180° (the tip leaves the view)', 20);
+    ctx.controls.append(len.el, demos);
+
+    const mX = new MatrixView({ label: 'X sub v, 3 by 3', rows: 3, cols: 3, caption: math(Xv(), ' =') });
+    const mQ = new MatrixView({ label: 'Q, 3 by 3', rows: 3, cols: 3, caption: math('Q = (I + ', Xv(), ')(I − ', Xv(), ')⁻¹ =') });
+    const mV = new MatrixView({ label: 'v', rows: 3, cols: 1, caption: math(['v'], ' =') });
+    const mBack = new MatrixView({ label: 'v recovered from Q', rows: 3, cols: 1, caption: math('(Q − I)(Q + I)⁻¹ → ') });
+    const normText = liveText('cell');
+    const theta = liveText('cell');
+    const thetaAc = liveText('cell');
+    const thetaMark = liveText('yes');
+    const detIX = liveText('cell');
+    const detIXMark = liveText('yes');
+    const orth = liveText('yes');
+    const axisMark = liveText('yes');
+    const matchMark = liveText('yes');
+    const backErr = liveText('cell');
+    const backMark = liveText('yes');
+    const detBook = liveText('cell');
+    const detFixed = liveText('cell');
+    const detFixedMark = liveText('yes');
+    for (const t of [normText, theta, thetaAc, detIX, detBook, detFixed]) t.el.style.minWidth = '4.2em';
+    backErr.el.style.minWidth = '6.5em';
+    const mark = (t: { el: HTMLElement; set(x: string): void }, ok: boolean) => {
+      t.set(ok ? '✓' : '✗');
+      t.el.className = ok ? 'yes' : 'no';
+    };
+    const muted = 'color: var(--muted)';
+    ctx.panel.append(
+      h('div', { class: 'row' }, mX.el, mQ.el, mV.el, mBack.el, h('span', { class: 'check' }, backMark.el)),
+      h('div', { class: 'row' },
+        h('span', { class: 'check' }, math('‖', ['v'], '‖ ='), normText.el),
+        h('span', { class: 'check' }, math('θ = 2 atan‖', ['v'], '‖ ='), theta.el),
+        h('span', { class: 'check' }, '(6.50)', math('arccos((1 − ', ['v'], '·', ['v'], ')/(1 + ', ['v'], '·', ['v'], ')) ='), thetaAc.el, thetaMark.el),
+      ),
+      h('div', { class: 'row' },
+        h('span', { class: 'check' }, math('det(I − ', Xv(), ') = 1 + ', ['v'], '·', ['v'], ' ='), detIX.el, detIXMark.el),
+        h('span', { class: 'check' }, math('Q', 'ᵀ', 'Q = I, det Q = 1'), orth.el),
+        h('span', { class: 'check' }, math('Q', ['v'], ' = ', ['v']), axisMark.el),
+        h('span', { class: 'check' }, math('Q = R(θ, ', ['v'], ')'), h('span', { style: muted }, '(6.64)'), matchMark.el),
+      ),
+      h('div', { class: 'row' },
+        h('span', { class: 'check' }, 'round trip: max |', math(['v'], '′ − ', ['v']), '| =', backErr.el),
+      ),
+      h('div', { class: 'row', style: 'border-top: 1px dashed var(--border); padding-top: 0.3em' },
+        h('span', { class: 'check', style: muted }, 'printed (6.51)', math('(I + Q)(I − Q)⁻¹'), 'needs', math('det(I − Q) ='), detBook.el, h('span', { class: 'no' }, '✗ never invertible')),
+        h('span', { class: 'check' }, 'corrected', math('(Q − I)(Q + I)⁻¹'), 'needs', math('det(Q + I) ='), detFixed.el, detFixedMark.el),
+      ),
+    );
+
+    return {
+      update(s, d) {
+        if (d.n > 0) dir = unitize(s.v);
+        len.set(toPos(d.n));
+        mX.update(d.X);
+        mQ.update(d.Q);
+        mV.update(d.v);
+        mBack.update(d.back ?? [NaN, NaN, NaN]);
+        mBack.setDim(!d.back);
+        normText.set(fmt(d.n));
+        theta.set(fmtAngle(d.theta));
+        thetaAc.set(fmtAngle(d.thetaArccos));
+        mark(thetaMark, Math.abs(d.theta - d.thetaArccos) < 1e-6);
+        detIX.set(fmt(d.detIminusX));
+        mark(detIXMark, Math.abs(d.detIminusX - (1 + d.vv)) <= 1e-12 * (1 + d.vv));
+        mark(orth, d.orth < 1e-12 && d.detErr < 1e-12);
+        mark(axisMark, d.axisErr <= 1e-12 * Math.max(1, d.n));
+        mark(matchMark, d.matchR < 1e-12);
+        const backOk = !!d.back && d.backError <= 1e-9 * Math.max(1, d.n);
+        mark(backMark, backOk);
+        backErr.set(d.back ? fmtSmall(d.backError) : 'fails (180°)');
+        detBook.set(fmt(Math.abs(d.detBook) < 5e-13 ? 0 : d.detBook));
+        detFixed.set(fmt(d.detFixed));
+        mark(detFixedMark, d.detFixed > 1e-9);
+      },
+    };
+  },
+
+  scene(ctx) {
+    const { kit } = ctx;
+    const scene = kit.scene();
+    const camera = kit.camera();
+    camera.zoom = 0.8; // a wider view: v may be longer than 1 (the handle reaches ‖v‖ = 2.6)
+    scene.add(kit.axes(1.35), kit.unitSphere(1));
+    const line = tube(kit, 2, 'v', 0.03, 0.22);
+    const v = kit.arrow({ color: 'v', label: 'v', key: 'v', radius: 0.024 });
+    const ghost = kit.letterF({ at: F_AT, size: F_SIZE, ghost: true });
+    const f = kit.letterF({ at: F_AT, size: F_SIZE });
+    const arc = tube(kit, ARC_POINTS, 'a', 0.012);
+    const theta = kit.label('θ', 'a');
+    scene.add(line.object, v.object, ghost, f, arc.object);
+    const O: Vec3 = [0, 0, 0];
+    const ends = new Float64Array(6);
+
+    return {
+      scene,
+      camera,
+      update(_s, d) {
+        v.set(O, d.v);
+        kit.place(f, d.Q4);
+        const on = d.n > 0;
+        line.object.visible = on;
+        arc.object.visible = on && d.theta > 0.02;
+        theta.visible = arc.object.visible;
+        if (on) {
+          for (let i = 0; i < 3; i++) {
+            const u = d.v[i] / d.n;
+            ends[i] = -LINE_HALF * u;
+            ends[3 + i] = LINE_HALF * u;
+          }
+          line.set(ends);
+          arc.set(d.arc);
+          theta.world.set(d.thetaAt[0], d.thetaAt[1], d.thetaAt[2]);
+        }
+      },
+    };
+  },
+});

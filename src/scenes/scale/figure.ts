@@ -1,0 +1,418 @@
+// Fig 6.1, (6.2)–(6.4): a unit sphere under the stretch and squash S(h, v, d) and the translation T(a, b, c), in
+// either order. The applied product (TS: scale, then translate; ST: translate, then scale) is solid, the other order
+// a ghost, and the centre's trip is drawn: under ST the scale, which works about the origin, scales the offset too.
+import {
+  determinant4,
+  maxAbsDiff,
+  multiply,
+  point,
+  scale,
+  sub,
+  transform,
+  translation,
+  vector,
+  type Mat4,
+  type Vec3,
+  type Vec4,
+} from '../../math/index.ts';
+import { BufferAttribute, BufferGeometry, Group, LineBasicMaterial, LineSegments, Mesh, MeshLambertMaterial, SphereGeometry } from 'three';
+import { defineFigure } from '../contract.ts';
+import { fmt, h, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
+import { MatrixView } from '../../embed/matrix-view.ts';
+import { schema } from './state.ts';
+import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from './view-fit.ts';
+
+type Order = 'scale-then-translate' | 'translate-then-scale';
+
+interface State {
+  readonly scale: Vec3;
+  readonly offset: Vec3;
+  readonly order: Order;
+  readonly [k: string]: unknown;
+}
+
+interface Derived {
+  /** (6.3) S(h, v, d); (6.2) when h = v = d. */
+  S: Mat4;
+  /** (6.4) T(a, b, c). */
+  T: Mat4;
+  TS: Mat4;
+  ST: Mat4;
+  /** The applied product and the other order. */
+  M: Mat4;
+  other: Mat4;
+  /** M [0 0 0 1]ᵀ and other [0 0 0 1]ᵀ: where the sphere's centre lands. */
+  centre: Vec4;
+  otherCentre: Vec4;
+  /** The semi-axes of the ellipsoid: M applied to the vectors x, y, z (w = 0, so the offset does not touch them). */
+  ax: Vec4;
+  ay: Vec4;
+  az: Vec4;
+  /** Under ST: the scale's push of the centre, S T o − T o. */
+  push: Vec3;
+  /** Column 4 of TS, (a, b, c), and of ST, S (a, b, c): the only place the two orders differ. */
+  tsCol: Vec3;
+  stCol: Vec3;
+  /** det S = h v d, the volume factor. */
+  det: number;
+  /** max |TS − ST| over the 16 entries (0: the order makes no difference here). */
+  orderGap: number;
+  uniform: boolean;
+}
+
+const ORIGIN = point(0, 0, 0);
+const EX = vector(1, 0, 0);
+const EY = vector(0, 1, 0);
+const EZ = vector(0, 0, 1);
+
+/** Compact number text for captions: "1.5", "−0.75", "3". */
+function num(x: number): string {
+  let s = x.toFixed(2).replace(/\.?0+$/, '');
+  if (s === '-0') s = '0';
+  return s.replace('-', '−');
+}
+const fmtVec = (v: ArrayLike<number>) => `(${fmt(v[0])}, ${fmt(v[1])}, ${fmt(v[2])})`;
+const numVec = (v: ArrayLike<number>) => `(${num(v[0])}, ${num(v[1])}, ${num(v[2])})`;
+
+const SPHERE_WIRE_LAT = [-60, -30, 0, 30, 60];
+const SPHERE_WIRE_LON = 12;
+
+export default defineFigure<State, Derived>({
+  schema,
+  handles: [{ id: 'offset', field: 'offset', kind: 'free', label: 'Tip of the offset (a, b, c)', radius: 5.2 }],
+
+  derive(s) {
+    const [hh, vv, dd] = s.scale;
+    const [a, b, c] = s.offset;
+    const S = scale(hh, vv, dd);
+    const T = translation(a, b, c);
+    const TS = multiply(T, S);
+    const ST = multiply(S, T);
+    const tsOrder = s.order !== 'translate-then-scale';
+    const M = tsOrder ? TS : ST;
+    const other = tsOrder ? ST : TS;
+    const centre = transform(M, ORIGIN);
+    const otherCentre = transform(other, ORIGIN);
+    const moved = transform(T, ORIGIN);
+    const sto = transform(ST, ORIGIN);
+    return {
+      S,
+      T,
+      TS,
+      ST,
+      M,
+      other,
+      centre,
+      otherCentre,
+      ax: transform(M, EX),
+      ay: transform(M, EY),
+      az: transform(M, EZ),
+      tsCol: [TS[3], TS[7], TS[11]],
+      stCol: [ST[3], ST[7], ST[11]],
+      push: sub([sto[0], sto[1], sto[2]], [moved[0], moved[1], moved[2]]),
+      det: determinant4(S),
+      orderGap: maxAbsDiff(TS, ST),
+      uniform: hh === vv && vv === dd,
+    };
+  },
+
+  describe(s, d) {
+    const ts = s.order !== 'translate-then-scale';
+    const [hh, vv, dd] = s.scale;
+    const first = ts ? 'Scale, then translate: M = TS.' : 'Translate, then scale: M = ST.';
+    const sWords = d.uniform ? `S(${num(hh)}) (uniform)` : `S(${num(hh)}, ${num(vv)}, ${num(dd)})`;
+    const shape = d.uniform ? `a sphere of radius ${fmt(Math.abs(hh))}` : `an ellipsoid with semi-axes ${fmt(Math.abs(hh))}, ${fmt(Math.abs(vv))}, ${fmt(Math.abs(dd))}`;
+    const otherWords =
+      d.orderGap < 1e-12
+        ? ' Here TS = ST: the order makes no difference.'
+        : ` The other order, ${ts ? 'ST' : 'TS'}, would put the centre at ${fmtVec(d.otherCentre)} instead${ts ? ', because the scale would act on the offset too' : ''}.`;
+    return `${first} ${sWords}, T${numVec(s.offset)}. The unit sphere becomes ${shape}, centred at ${fmtVec(d.centre)}; det S = h v d = ${fmt(d.det)}, the factor its volume is multiplied by.${otherWords}`;
+  },
+
+  panel(ctx) {
+    let linked = false;
+    const setScale = (i: number, x: number) => {
+      const cur = ctx.getState().scale;
+      const next: [number, number, number] = linked ? [x, x, x] : [cur[0], cur[1], cur[2]];
+      next[i] = x;
+      ctx.setState({ scale: next });
+    };
+    const setOffset = (i: number, x: number) => {
+      const cur = ctx.getState().offset;
+      const next: [number, number, number] = [cur[0], cur[1], cur[2]];
+      next[i] = x;
+      ctx.setState({ offset: next });
+    };
+    const mk = (name: string, cls: string, min: number, max: number, step: number, value: number, on: (x: number) => void) =>
+      slider({ label: h('span', { class: `m ${cls}` }, name), min, max, step, value, format: (x) => fmt(x, 2), onInput: on });
+    const s0 = ctx.getState();
+    const sh = mk('h', 'key-x', 0.05, 3, 0.05, s0.scale[0], (x) => setScale(0, x));
+    const sv = mk('v', 'key-y', 0.05, 3, 0.05, s0.scale[1], (x) => setScale(1, x));
+    const sd = mk('d', 'key-z', 0.05, 3, 0.05, s0.scale[2], (x) => setScale(2, x));
+    const oa = mk('a', '', -3, 3, 0.05, s0.offset[0], (x) => setOffset(0, x));
+    const ob = mk('b', '', -3, 3, 0.05, s0.offset[1], (x) => setOffset(1, x));
+    const oc = mk('c', '', -3, 3, 0.05, s0.offset[2], (x) => setOffset(2, x));
+    const link = toggle('Link h = v = d', 'Linked: S(s)', (on) => {
+      linked = on;
+      link.set(on);
+      if (on) {
+        const x = ctx.getState().scale[0];
+        ctx.setState({ scale: [x, x, x] });
+      }
+    });
+    link.el.title = 'Move h, v and d together: the uniform scale S(s) = S(s, s, s) of (6.2)';
+    const order = segmented<Order>(
+      'Order of S and T',
+      [
+        { value: 'scale-then-translate', text: 'Scale, then translate (TS)', title: 'M = T S: S acts first' },
+        { value: 'translate-then-scale', text: 'Translate, then scale (ST)', title: 'M = S T: T acts first' },
+      ],
+      (v) => ctx.setState({ order: v }),
+    );
+    const demo = (text: string, title: string, partial: Partial<Record<keyof State, unknown>>) => {
+      const b = h('button', { type: 'button', title }, text);
+      b.addEventListener('click', () => ctx.setState(partial));
+      return b;
+    };
+    const demos = h(
+      'span',
+      { class: 'row', style: 'margin: 0' },
+      demo('Squash the ball', 'S(1.4, 0.5, 1.4): volume × 0.98, the same amount of ball', { scale: [1.4, 0.5, 1.4], offset: [0, 0, 0], order: 'scale-then-translate' }),
+      demo('S(2), then T(3, 0, 0)', 'TS: the centre lands at (3, 0, 0)', { scale: [2, 2, 2], offset: [3, 0, 0], order: 'scale-then-translate' }),
+      demo('T(3, 0, 0), then S(2)', 'ST: the centre lands at (6, 0, 0)', { scale: [2, 2, 2], offset: [3, 0, 0], order: 'translate-then-scale' }),
+      demo('Reset', 'Back to the starting state', { ...schema.defaults }),
+    );
+    const group = (...kids: Node[]) => h('span', { class: 'row', style: 'margin: 0' }, ...kids);
+    ctx.controls.append(group(sh.el, sv.el, sd.el, link.el), group(oa.el, ob.el, oc.el), order.el, demos);
+
+    const hover = (key: string | null) => ctx.highlight(key);
+    const rows = ['h', 'v', 'd', null] as const;
+    const sCap = liveText('');
+    const tCap = liveText('');
+    const capS = h('span', {}, sCap.el, ' =');
+    const capT = h('span', {}, tCap.el, ' =');
+    capS.style.display = capT.style.display = 'inline-block';
+    capS.style.minWidth = capT.style.minWidth = '8.6em';
+    capS.style.textAlign = capT.style.textAlign = 'end';
+    const mS = new MatrixView({ label: 'S of h, v, d, 4 by 4', rows: 4, cols: 4, caption: capS, rowKeys: rows, onHover: hover });
+    const mT = new MatrixView({ label: 'T of a, b, c, 4 by 4', rows: 4, cols: 4, caption: capT });
+    const tsBadge = liveText('badge');
+    const stBadge = liveText('badge');
+    const capTS = h('span', {}, 'T S =');
+    const capST = h('span', {}, 'S T =');
+    for (const c of [capTS, capST]) {
+      c.style.display = 'inline-block';
+      c.style.minWidth = '8.6em';
+      c.style.textAlign = 'end';
+    }
+    const mTS = new MatrixView({ label: 'T times S: scale, then translate', rows: 4, cols: 4, caption: capTS, rowKeys: rows, onHover: hover });
+    const mST = new MatrixView({ label: 'S times T: translate, then scale', rows: 4, cols: 4, caption: capST, rowKeys: rows, onHover: hover });
+    const product = (m: MatrixView, badge: HTMLElement) => h('span', { class: 'row', style: 'margin: 0; gap: 0.4em' }, m.el, badge);
+    const centre = liveText('cell');
+    centre.el.style.minWidth = '9.5em';
+    const det = liveText('cell');
+    det.el.style.minWidth = '3.2em';
+    const volume = liveText('badge');
+    const same = liveText('yes');
+    const sameText = liveText('');
+    sameText.el.style.color = 'var(--muted)';
+    ctx.panel.append(
+      h('div', { class: 'row' }, mS.el, mT.el),
+      h('div', { class: 'row' }, product(mTS, tsBadge.el), product(mST, stBadge.el)),
+      h('div', { class: 'row' },
+        h('span', { class: 'check' }, h('span', { class: 'm' }, 'M'), ' [0 0 0 1]ᵀ = centre', centre.el),
+        h('span', { class: 'check' }, h('span', { class: 'm' }, 'det S = h v d ='), det.el, volume.el),
+      ),
+      h('div', { class: 'row' }, h('span', { class: 'check' }, h('span', { class: 'm' }, 'T S = S T'), same.el), sameText.el),
+    );
+
+    let lastTs: boolean | null = null;
+    return {
+      update(s, d) {
+        sh.set(s.scale[0]);
+        sv.set(s.scale[1]);
+        sd.set(s.scale[2]);
+        oa.set(s.offset[0]);
+        ob.set(s.offset[1]);
+        oc.set(s.offset[2]);
+        if (linked && !d.uniform) {
+          linked = false;
+          link.set(false);
+        }
+        order.set(s.order);
+        sCap.set(d.uniform ? `S(${num(s.scale[0])})` : `S(${num(s.scale[0])}, ${num(s.scale[1])}, ${num(s.scale[2])})`);
+        tCap.set(`T${numVec(s.offset)}`);
+        mS.update(d.S);
+        mT.update(d.T);
+        mTS.update(d.TS);
+        mST.update(d.ST);
+        const ts = s.order !== 'translate-then-scale';
+        mTS.setDim(!ts);
+        mST.setDim(ts);
+        tsBadge.set(ts ? 'applied: S acts first' : 'other order');
+        stBadge.set(ts ? 'other order' : 'applied: T acts first');
+        if (ts !== lastTs) {
+          lastTs = ts;
+          for (const [b, on] of [[tsBadge.el, ts], [stBadge.el, !ts]] as const) {
+            b.style.color = on ? 'var(--accent)' : '';
+            b.style.borderColor = on ? 'var(--accent)' : '';
+          }
+        }
+        centre.set(fmtVec(d.centre));
+        det.set(fmt(d.det));
+        volume.set(Math.abs(d.det) < 1e-12 ? 'flat: no volume' : `volume × ${fmt(Math.abs(d.det))}`);
+        const commute = d.orderGap < 1e-12;
+        same.set(commute ? '✓' : '✗');
+        same.el.className = commute ? 'yes' : 'no';
+        sameText.set(
+          commute
+            ? 'here the order makes no difference'
+            : `column 4 differs: TS has (a, b, c) = ${numVec(d.tsCol)}, ST has S (a, b, c) = ${numVec(d.stCol)}`,
+        );
+      },
+      highlight(key) {
+        mS.highlight(key);
+        mTS.highlight(key);
+        mST.highlight(key);
+      },
+    };
+  },
+
+  scene(ctx) {
+    const { kit } = ctx;
+    const scene = kit.scene();
+    const camera = new FitCamera();
+    const fit = new ViewFit(camera, 8);
+
+    // Unit-cell grids on the xz-plane, one per zoom level, centred under the view.
+    const grids = LEVEL_RADII.map((r) => {
+      const n = 2 * Math.ceil(r + 0.5);
+      const g = kit.grid(n, n);
+      g.visible = false;
+      (g.material as LineBasicMaterial).opacity = 0.38;
+      scene.add(g);
+      return g;
+    });
+    scene.add(kit.axes(1.35), kit.unitSphere(1));
+
+    // The unit sphere's lines of latitude and longitude (placed by the same matrix as the surface, so they stretch).
+    const wirePoints: number[] = [];
+    const N = 64;
+    for (const lat of SPHERE_WIRE_LAT) {
+      const y = Math.sin((lat * Math.PI) / 180), r = Math.cos((lat * Math.PI) / 180);
+      for (let i = 0; i < N; i++) {
+        const a0 = (2 * Math.PI * i) / N, a1 = (2 * Math.PI * (i + 1)) / N;
+        wirePoints.push(r * Math.cos(a0), y, r * Math.sin(a0), r * Math.cos(a1), y, r * Math.sin(a1));
+      }
+    }
+    for (let k = 0; k < SPHERE_WIRE_LON; k++) {
+      const lon = (Math.PI * 2 * k) / SPHERE_WIRE_LON;
+      for (let i = 0; i < N / 2; i++) {
+        const p0 = -Math.PI / 2 + (Math.PI * i) / (N / 2), p1 = -Math.PI / 2 + (Math.PI * (i + 1)) / (N / 2);
+        wirePoints.push(Math.cos(p0) * Math.cos(lon), Math.sin(p0), Math.cos(p0) * Math.sin(lon));
+        wirePoints.push(Math.cos(p1) * Math.cos(lon), Math.sin(p1), Math.cos(p1) * Math.sin(lon));
+      }
+    }
+    const wireGeo = kit.track(new BufferGeometry());
+    wireGeo.setAttribute('position', new BufferAttribute(new Float32Array(wirePoints), 3));
+    const wire = (color: 'fg' | 'muted', opacity: number) => {
+      const l = new LineSegments(wireGeo, kit.track(new LineBasicMaterial({ color: kit.color(color), transparent: true, opacity })));
+      l.matrixAutoUpdate = false;
+      return l;
+    };
+
+    const solid = new Group();
+    solid.matrixAutoUpdate = false;
+    const surface = new Mesh(
+      kit.track(new SphereGeometry(1, 48, 24)),
+      kit.track(new MeshLambertMaterial({ color: kit.color('object'), transparent: true, opacity: 0.55, depthWrite: false })),
+    );
+    surface.matrixAutoUpdate = false;
+    solid.add(surface, wire('fg', 0.28));
+    const ghost = new Group();
+    ghost.matrixAutoUpdate = false;
+    ghost.add(wire('muted', 0.55));
+    scene.add(solid, ghost);
+
+    const semi = [
+      kit.arrow({ color: 'x', label: 'h', key: 'h', radius: 0.014 }),
+      kit.arrow({ color: 'y', label: 'v', key: 'v', radius: 0.014 }),
+      kit.arrow({ color: 'z', label: 'd', key: 'd', radius: 0.014 }),
+    ];
+    // h, v, d are numbers, not vectors: italic, not bold.
+    for (const a of semi) if (a.label) a.label.el.textContent = a.label.el.textContent ?? '';
+    const tArrow = kit.arrow({ color: 'a', label: 'T', key: 'T', radius: 0.02 });
+    const sArrow = kit.arrow({ color: 'b', label: 'S', key: 'S', radius: 0.02 });
+    for (const a of [...semi, tArrow, sArrow]) scene.add(a.object);
+    const centreDot = kit.dot('fg', 0.035);
+    const ghostDot = kit.dot('ghost', 0.035);
+    scene.add(centreDot, ghostDot);
+    const solidLabel = kit.label('TS', 'fg');
+    const ghostLabel = kit.label('ST', 'muted');
+    let solidText = 'TS';
+    let ghostText = 'ST';
+
+    let lastS: State | null = null;
+    let lastD: Derived | null = null;
+    const refit = (s: State, d: Derived) => {
+      fit.clear();
+      fit.add(0, 0.15, 0, 1.55); // the axes and their labels
+      const r = Math.max(Math.abs(s.scale[0]), Math.abs(s.scale[1]), Math.abs(s.scale[2]));
+      fit.add(d.centre[0], d.centre[1], d.centre[2], r + 0.25);
+      fit.add(d.otherCentre[0], d.otherCentre[1], d.otherCentre[2], r + 0.25);
+      fit.add(d.centre[0], d.centre[1] - Math.abs(s.scale[1]) - 0.35, d.centre[2], 0.3);
+      fit.add(s.offset[0], s.offset[1], s.offset[2], 0.3);
+      fit.fit();
+      // The grid that covers the view, its unit lines on whole numbers.
+      const level = LEVEL_RADII.indexOf(camera.radius);
+      grids.forEach((g, i) => (g.visible = i === level));
+      if (level >= 0) kit.place(grids[level], translation(Math.round(camera.target.x), 0, Math.round(camera.target.z)));
+    };
+    const unfreeze = freezeWhileDragging(kit.overlay, fit, () => {
+      if (lastS && lastD) refit(lastS, lastD);
+      ctx.requestRender();
+    });
+
+    return {
+      scene,
+      camera,
+      update(s, d) {
+        lastS = s;
+        lastD = d;
+        const ts = s.order !== 'translate-then-scale';
+        const commute = d.orderGap < 1e-12;
+        kit.place(solid, d.M);
+        kit.place(ghost, d.other);
+        ghost.visible = !commute;
+        const c: Vec3 = [d.centre[0], d.centre[1], d.centre[2]];
+        semi[0].set(c, [d.ax[0], d.ax[1], d.ax[2]]);
+        semi[1].set(c, [d.ay[0], d.ay[1], d.ay[2]]);
+        semi[2].set(c, [d.az[0], d.az[1], d.az[2]]);
+        // h, v, d name lengths: their labels sit beside the middle of each semi-axis, clear of the axis labels.
+        semi[0].label?.world.set(c[0] + d.ax[0] * 0.55, c[1] + 0.13, c[2]);
+        semi[1].label?.world.set(c[0] + 0.13, c[1] + d.ay[1] * 0.55, c[2]);
+        semi[2].label?.world.set(c[0], c[1] + 0.13, c[2] + d.az[2] * 0.55);
+        kit.place(centreDot, translation(c[0], c[1], c[2]));
+        kit.place(ghostDot, translation(d.otherCentre[0], d.otherCentre[1], d.otherCentre[2]));
+        ghostDot.visible = !commute;
+        // The centre's trip: T carries it to (a, b, c); under ST the scale then pushes it on to S(a, b, c).
+        // (setShown before set: kit's Arrow.set skips placing a hidden arrow.)
+        sArrow.setShown(!ts);
+        tArrow.set([0, 0, 0], s.offset);
+        sArrow.set(s.offset, d.push);
+        const st = commute ? 'TS = ST' : ts ? 'TS' : 'ST';
+        if (st !== solidText) solidLabel.el.textContent = solidText = st;
+        const gt = ts ? 'ST' : 'TS';
+        if (gt !== ghostText) ghostLabel.el.textContent = ghostText = gt;
+        const drop = Math.abs(s.scale[1]) + 0.3;
+        solidLabel.world.set(d.centre[0], d.centre[1] - drop, d.centre[2]);
+        ghostLabel.world.set(d.otherCentre[0], d.otherCentre[1] - drop, d.otherCentre[2]);
+        ghostLabel.visible = !commute;
+        refit(s, d);
+      },
+      dispose() {
+        unfreeze();
+      },
+    };
+  },
+});
