@@ -21,7 +21,7 @@ export function initToc(): void {
       if (active.includes(decodeURIComponent(a.hash.slice(1)))) a.setAttribute('aria-current', 'location');
       else a.removeAttribute('aria-current');
     }
-    keepVisible(document.querySelector<HTMLAnchorElement>('.toc-side a[aria-current]:last-of-type'));
+    keepVisible([...document.querySelectorAll<HTMLAnchorElement>('.toc-side a[aria-current]')].at(-1) ?? null);
   };
 
   const io = new IntersectionObserver(update, { rootMargin: '0px 0px -70% 0px' });
@@ -44,6 +44,7 @@ export function initToc(): void {
 function keepVisible(a: HTMLElement | null): void {
   const side = a?.closest<HTMLElement>('.toc-side');
   if (!a || !side || side.scrollHeight <= side.clientHeight) return;
-  const top = a.offsetTop - side.offsetTop;
-  if (top < side.scrollTop || top + a.offsetHeight > side.scrollTop + side.clientHeight) side.scrollTop = top - side.clientHeight / 3;
+  const box = side.getBoundingClientRect();
+  const r = a.getBoundingClientRect();
+  if (r.top < box.top || r.bottom > box.bottom) side.scrollTop += r.top - box.top - side.clientHeight / 3;
 }

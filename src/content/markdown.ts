@@ -233,7 +233,9 @@ function xref(state: StateInline, silent: boolean): boolean {
   }
   if (!silent) {
     const token = state.push('xref', 'a', 0);
-    token.meta = { kind: m[1], number: `${Number(m[2])}.${Number(m[3])}`, line: inlineLine(state, start), inLink: state.linkLevel > 0 };
+    // "(@eq-6.40)" reads "(6.40)", not "((6.40))".
+    const bare = m[1] === 'eq' && src.charAt(start - 1) === '(' && src.charAt(start + m[0].length) === ')';
+    token.meta = { kind: m[1], number: `${Number(m[2])}.${Number(m[3])}`, line: inlineLine(state, start), inLink: state.linkLevel > 0, bare };
   }
   state.pos = start + m[0].length;
   return true;
@@ -522,9 +524,9 @@ function renderMathInline(tokens: Token[], idx: number, _o: unknown, envArg: unk
 
 function renderXref(tokens: Token[], idx: number, _o: unknown, envArg: unknown): string {
   const env = envArg as Env;
-  const { kind, number, line, inLink } = metaOf(tokens[idx]) as { kind: 'eq' | 'sec'; number: string; line: number; inLink: boolean };
+  const { kind, number, line, inLink, bare } = metaOf(tokens[idx]) as { kind: 'eq' | 'sec'; number: string; line: number; inLink: boolean; bare: boolean };
   const id = `${kind}-${number}`;
-  const text = kind === 'eq' ? `(${number})` : `Section ${number}`;
+  const text = kind === 'eq' ? (bare ? number : `(${number})`) : `Section ${number}`;
   const known = kind === 'eq' ? env.ctx.equations.some((e) => e.id === id) : env.ctx.sections.some((s) => s.id === id);
   if (!known) {
     fail(env, line, `@${id} refers to ${kind === 'eq' ? 'equation' : 'section'} ${number}, which the chapter does not have`);

@@ -129,23 +129,31 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
   });
 
-  it('passes axe (WCAG 2 A/AA, contrast included) in light and dark', async () => {
+  it('passes axe (WCAG 2 A/AA and best practice; contrast in both themes)', async () => {
     const context = await browser.newContext({ viewport: { width, height: 900 }, bypassCSP: true });
     const { page } = await open(width, { context });
-    for (const theme of ['light', 'dark']) {
+    // KaTeX's visual boxes are aria-hidden, in the text colour, and most of the DOM: emptied so axe takes seconds.
+    await page.evaluate(() => document.querySelectorAll('.katex-html').forEach((n) => n.replaceChildren()));
+    await page.evaluate(AXE);
+    // The whole rule set in the light theme; the dark theme changes only colours, so contrast alone there.
+    for (const [theme, options] of [
+      ['light', { runOnly: ['wcag2a', 'wcag2aa', 'wcag21aa', 'best-practice'] }],
+      ['dark', { runOnly: ['color-contrast'] }],
+    ] as const) {
       await page.evaluate((t) => document.documentElement.setAttribute('data-theme', t), theme);
-      await page.evaluate(AXE);
-      const result = await page.evaluate(() =>
-        (window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<{ violations: Array<{ id: string; impact: string; nodes: Array<{ target: string[]; failureSummary?: string }> }> }> } }).axe.run(
-          { exclude: [['tg-figure']] }, // the figure element is tested with the figures
-          { runOnly: ['wcag2a', 'wcag2aa', 'wcag21aa', 'best-practice'] },
-        ),
+      const result = await page.evaluate(
+        (opts) =>
+          (window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<{ violations: Array<{ id: string; impact: string; nodes: Array<{ target: string[]; failureSummary?: string }> }> }> } }).axe.run(
+            { exclude: [['tg-figure']] }, // the figure element is tested with the figures
+            opts,
+          ),
+        options,
       );
       const found = result.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => `${n.target.join(' ')} — ${n.failureSummary ?? ''}`).join(' | ')}`);
       expect(found, `${theme} theme`).toEqual([]);
     }
     await context.close();
-  });
+  }, 300_000);
 
   it('takes screenshots in light and dark', async () => {
     for (const theme of ['light', 'dark'] as const) {

@@ -169,6 +169,11 @@ describe('math details', () => {
     expect(one('Both $a$ and $b_{1}$.').html.match(/class="katex"/g)).toHaveLength(2);
   });
 
+  it('does not double the parentheses of "(@eq-6.1)"', () => {
+    const c = one('$$\na\n$$ {#eq-6.1}\n\nBy (@eq-6.1), and (@eq-6.1 again).');
+    expect(c.html).toContain('By (<a class="xref" href="#eq-6.1">6.1</a>), and (<a class="xref" href="#eq-6.1">(6.1)</a> again).');
+  });
+
   it('does not nest a reference link inside a link', () => {
     const c = one('$$\na\n$$ {#eq-6.1}\n\n[about @eq-6.1](#eq-6.1)');
     expect(c.errors).toEqual([]);

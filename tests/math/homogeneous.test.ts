@@ -5,7 +5,7 @@ import * as THREE from 'three';
 import './matchers.ts';
 import { fromThree, intVecArb, threeMultiply } from './reference.ts';
 import {
-  handedness, identity4, mirrorZ, multiply, point, scale, transform, translation, vector,
+  handedness, identity4, mirrorZ, multiply, point, scale, transform, transformPoints, translation, vector,
 } from '../../src/math/index.ts';
 import type { Mat4, Vec4 } from '../../src/math/index.ts';
 
@@ -29,6 +29,24 @@ describe('(6.1) the 4×4 affine transform of a homogeneous point', () => {
         const A = ab.slice(0, 16) as unknown as Mat4, B = ab.slice(16) as unknown as Mat4, X = x as unknown as Vec4;
         expect(multiply(A, B)).toBeCloseArray(threeMultiply(A, B), 1e-12);
         expect(transform(multiply(A, B), X)).toBeCloseArray(transform(A, transform(B, X)), 1e-11);
+      }),
+      { numRuns: 1000 },
+    );
+  });
+
+  it('(6.1) transformPoints applies M to x, y, z triples as points (w = 1): equal to three.js applyMatrix4, also in place (property)', () => {
+    fc.assert(
+      fc.property(fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 12, maxLength: 12 }), fc.array(fc.double({ min: -100, max: 100, noNaN: true }), { minLength: 3, maxLength: 30 }), (m, pts) => {
+        const M = [...m, 0, 0, 0, 1] as unknown as Mat4;
+        const n = pts.length - (pts.length % 3);
+        const src = Float64Array.from(pts.slice(0, n));
+        const expected: number[] = [];
+        const tm = new THREE.Matrix4().set(...(M as unknown as [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number]));
+        for (let i = 0; i < n; i += 3) expected.push(...new THREE.Vector3(src[i], src[i + 1], src[i + 2]).applyMatrix4(tm).toArray());
+        expect(Array.from(transformPoints(M, src))).toBeCloseArray(expected, 1e-11);
+        const inPlace = Float64Array.from(src);
+        expect(transformPoints(M, inPlace, inPlace)).toBe(inPlace);
+        expect(Array.from(inPlace)).toBeCloseArray(expected, 1e-11);
       }),
       { numRuns: 1000 },
     );

@@ -232,7 +232,7 @@ export default defineFigure<State, Derived>({
     const arc = tube(kit, ARC_POINTS, 'a', 0.014);
     // The spindle: the rotation axis, drawn as a translucent rod through the origin.
     const spindles = NAMES.map((n) => {
-      const t = tube(kit, 2, n, 0.045, 0.28);
+      const t = tube(kit, 2, n, 0.035, 0.22);
       const u = UNIT[n];
       t.set([-1.5 * u[0], -1.5 * u[1], -1.5 * u[2], 1.5 * u[0], 1.5 * u[1], 1.5 * u[2]]);
       scene.add(t.object);

@@ -66,7 +66,8 @@ const DEG = Math.PI / 180;
 const ARC_POINTS = 61;
 const F_AT: Vec3 = [0.2, 0.12, 0.0];
 const F_SIZE = 0.55;
-const F_CORNER = [F_AT[0] + F_SIZE * 0.85, F_AT[1] + F_SIZE, F_AT[2], 1] as const;
+/** The F's top-left corner, whose path about v is drawn (on none of the axes the buttons and try-links use). */
+const F_CORNER = [F_AT[0], F_AT[1] + F_SIZE, F_AT[2], 1] as const;
 const LINE_HALF = 2.4;
 /** The length slider: position p in 0…1000 ↦ ‖v‖ = 20 (p/1000)² (fine steps near 0 and 1, reaches 20 = 174°). */
 const LEN_MAX = 20;
@@ -83,7 +84,7 @@ function fmtSmall(x: number): string {
   return `${(x / 10 ** e).toFixed(1)} × 10⁻${[...String(-e)].map((c) => SUP[Number(c)]).join('')}`;
 }
 const fmtAngle = (rad: number) => `${fmt(rad / DEG, 2)}°`;
-/** I + s M for a 3×3 M. */
+/** I + s M for a 3×3 M (s = −1: I − M). */
 const plusI = (M: Mat3, s: number): Mat3 => [1 + s * M[0], s * M[1], s * M[2], s * M[3], 1 + s * M[4], s * M[5], s * M[6], s * M[7], 1 + s * M[8]];
 
 function math(...parts: (string | [string] | Node)[]): HTMLElement {
@@ -152,8 +153,8 @@ export default defineFigure<State, Derived>({
       back,
       backError,
       backFail,
-      detBook: determinant3(plusI(Q, -1).map((x) => -x) as unknown as Mat3),
-      detFixed: determinant3(plusI(Q, 1).map((x, i) => (i % 4 === 0 ? x - 1 : x) + (i % 4 === 0 ? 1 : 0)) as unknown as Mat3),
+      detBook: determinant3(plusI(Q, -1)),
+      detFixed: determinant3(plusI(Q, 1)),
       arc,
       thetaAt,
     };
@@ -189,12 +190,16 @@ export default defineFigure<State, Derived>({
     demo(math('‖', ['v'], '‖ = 1 → 90°'), 'A unit vector: θ = arccos 0 = 90°', 1);
     demo(math('‖', ['v'], '‖ = 3 → 143°'), 'θ = 2 atan 3 ≈ 143.13°', 3);
     demo(math('‖', ['v'], '‖ = 20 → 174°'), 'A long v: θ = 2 atan 20 ≈ 174.28°, creeping toward 180° (the tip leaves the view)', 20);
+    // The slider moves in steps of its position; the readout shows the exact ‖v‖ of the state instead.
+    const lenText = liveText('readout');
+    len.el.querySelector('output')?.replaceWith(lenText.el);
     ctx.controls.append(len.el, demos);
 
-    const mX = new MatrixView({ label: 'X sub v, 3 by 3', rows: 3, cols: 3, caption: math(Xv(), ' =') });
+    // Wider cells for 𝕏_v and v: their entries reach ±100.
+    const mX = new MatrixView({ label: 'X sub v, 3 by 3', rows: 3, cols: 3, caption: math(Xv(), ' ='), cellWidth: 3.9 });
     const mQ = new MatrixView({ label: 'Q, 3 by 3', rows: 3, cols: 3, caption: math('Q = (I + ', Xv(), ')(I − ', Xv(), ')⁻¹ =') });
-    const mV = new MatrixView({ label: 'v', rows: 3, cols: 1, caption: math(['v'], ' =') });
-    const mBack = new MatrixView({ label: 'v recovered from Q', rows: 3, cols: 1, caption: math('(Q − I)(Q + I)⁻¹ → ') });
+    const mV = new MatrixView({ label: 'v', rows: 3, cols: 1, caption: math(['v'], ' ='), cellWidth: 3.9 });
+    const mBack = new MatrixView({ label: 'v recovered from Q', rows: 3, cols: 1, caption: math('(Q − I)(Q + I)⁻¹ → '), cellWidth: 3.9 });
     const normText = liveText('cell');
     const theta = liveText('cell');
     const thetaAc = liveText('cell');
@@ -233,8 +238,12 @@ export default defineFigure<State, Derived>({
         h('span', { class: 'check' }, 'round trip: max |', math(['v'], '′ − ', ['v']), '| =', backErr.el),
       ),
       h('div', { class: 'row', style: 'border-top: 1px dashed var(--border); padding-top: 0.3em' },
-        h('span', { class: 'check', style: muted }, 'printed (6.51)', math('(I + Q)(I − Q)⁻¹'), 'needs', math('det(I − Q) ='), detBook.el, h('span', { class: 'no' }, '✗ never invertible')),
-        h('span', { class: 'check' }, 'corrected', math('(Q − I)(Q + I)⁻¹'), 'needs', math('det(Q + I) ='), detFixed.el, detFixedMark.el),
+        h('span', { class: 'check', style: muted }, 'printed (6.51):', math('(I + Q)(I − Q)⁻¹')),
+        h('span', { class: 'check', style: muted }, 'needs', math('det(I − Q) ='), detBook.el, h('span', { class: 'no' }, '✗ never invertible')),
+      ),
+      h('div', { class: 'row' },
+        h('span', { class: 'check' }, 'corrected (6.51):', math('(Q − I)(Q + I)⁻¹')),
+        h('span', { class: 'check' }, 'needs', math('det(Q + I) ='), detFixed.el, detFixedMark.el, h('span', { style: muted }, '(0 only at 180°)')),
       ),
     );
 
@@ -242,6 +251,7 @@ export default defineFigure<State, Derived>({
       update(s, d) {
         if (d.n > 0) dir = unitize(s.v);
         len.set(toPos(d.n));
+        lenText.set(fmt(d.n));
         mX.update(d.X);
         mQ.update(d.Q);
         mV.update(d.v);
@@ -272,7 +282,7 @@ export default defineFigure<State, Derived>({
     const camera = kit.camera();
     camera.zoom = 0.8; // a wider view: v may be longer than 1 (the handle reaches ‖v‖ = 2.6)
     scene.add(kit.axes(1.35), kit.unitSphere(1));
-    const line = tube(kit, 2, 'v', 0.03, 0.22);
+    const line = tube(kit, 2, 'v', 0.02, 0.22);
     const v = kit.arrow({ color: 'v', label: 'v', key: 'v', radius: 0.024 });
     const ghost = kit.letterF({ at: F_AT, size: F_SIZE, ghost: true });
     const f = kit.letterF({ at: F_AT, size: F_SIZE });

@@ -16,8 +16,8 @@ import {
 import { defineFigure } from '../contract.ts';
 import { fmt, h } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
-import { box, button, classSetter, fmtVec, m, mark, num, styleElement } from './panel-kit.ts';
-import { Fill, LiveLabel, Segments, VectorStage, colors, placeArrow } from './vector-stage.ts';
+import { box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from './panel-kit.ts';
+import { Fill, LiveLabel, Segments, TOWARD_VIEWER, VectorStage, colors, placeArrow } from './vector-stage.ts';
 import { schema } from './state.ts';
 
 interface State {
@@ -55,10 +55,13 @@ interface Derived {
 
 const DEG = 180 / Math.PI;
 const fmtAngle = (rad: number) => `${fmt(rad * DEG, 1)}°`;
+/** A negative factor in a product goes in parentheses: "× (−0.913)". */
+const paren = (text: string) => (text.startsWith('−') ? `(${text})` : text);
+/** "2.00 + 3.00 − 1.00": a sum of terms with the signs written as operators. */
+const sumText = (xs: readonly number[]) => xs.map((x, i) => (i === 0 ? fmt(x) : Number(x.toFixed(2)) < 0 ? ` − ${fmt(-x)}` : ` + ${fmt(x)}`)).join('');
 const SIGN_COLOR = { positive: 'ok', zero: 'accent', negative: 'warn' } as const;
 const WEDGE_N = 40;
-/** Roughly toward the default camera (azimuth 35°, elevation 20°). */
-const VIEW: Vec3 = [0.54, 0.34, 0.77];
+
 
 /** b turned to make angle `phi` with a, keeping its length (≤ 4 so no component is clamped). */
 function bAt(s: State, phi: number): Vec3 | null {
@@ -89,7 +92,7 @@ export default defineFigure<State, Derived>({
     const d = dot(s.a, s.b);
     const terms: Vec3 = [s.a[0] * s.b[0], s.a[1] * s.b[1], s.a[2] * s.b[2]];
     const theta = aLen > 0 && bLen > 0 ? angleBetween(s.a, s.b) : null;
-    const cos = theta === null ? null : d / (aLen * bLen);
+    const cos = theta === null ? null : Math.cos(theta); // not d / (‖a‖‖b‖): that is 0 / 0 when the lengths underflow
     const polar = theta === null ? null : aLen * bLen * Math.cos(theta);
     const exactZero = Math.abs(d) <= 1e-12 * Math.max(1, aLen * bLen);
     const sign: Sign = Number(d.toFixed(2)) === 0 ? 'zero' : d > 0 ? 'positive' : 'negative';
@@ -105,13 +108,13 @@ export default defineFigure<State, Derived>({
     let normal: Vec3 = [0, 0, 1];
     if (aHat && w) {
       const n = cross(aHat, w);
-      normal = dot(n, VIEW) < 0 ? scaleVector(n, -1) : n;
+      normal = dot(n, TOWARD_VIEWER) < 0 ? scaleVector(n, -1) : n;
     }
     return { aLen, bLen, dot: d, terms, theta, polar, cos, sign, lens, agree, exactZero, w, aHat, normal };
   },
 
   describe(s, d) {
-    const head = `a = ${fmtVec(s.a)}, b = ${fmtVec(s.b)}. a · b = ${fmt(d.terms[0])} + ${fmt(d.terms[1])} + ${fmt(d.terms[2])} = ${fmt(d.dot)}`;
+    const head = `a = ${fmtVec(s.a)}, b = ${fmtVec(s.b)}. a · b = ${sumText(d.terms)} = ${fmt(d.dot)}`;
     if (d.theta === null) return `${head}: zero, because ${d.aLen === 0 ? 'a' : 'b'} is the zero vector (there is no angle).`;
     const words =
       d.sign === 'positive'
@@ -147,20 +150,24 @@ export default defineFigure<State, Derived>({
     const mB = new MatrixView({ label: 'b', rows: 3, cols: 1, caption: m(['b', 'key-b'], ' ='), colKeys: ['b'], onHover: hover });
 
     // (6.8) component by component.
-    const f = [num(0), num(0), num(0), num(0), num(0), num(0)];
+    const f = [0, 1, 2, 3, 4, 5].map(() => {
+      const n = num(2.3);
+      n.el.style.textAlign = 'center';
+      return n;
+    });
     const sum8 = num(3);
-    const prod = (i: number) => h('span', {}, '(', f[2 * i].el, ')(', f[2 * i + 1].el, ')');
+    const prod = (i: number, plus: boolean) => t(plus ? ' + ' : '', '(', f[2 * i].el, ')(', f[2 * i + 1].el, ')');
     const box8 = box('(6.8) multiply matching components and add',
-      h('span', {}, m(['a'], ' · ', ['b'], ' = '), prod(0), ' + ', prod(1), ' + ', prod(2)),
+      h('span', {}, t(m(['a'], ' · ', ['b'], ' = ')), prod(0, false), ' ', prod(1, true), ' ', prod(2, true)),
       h('span', {}, m('= '), h('span', { class: 'vx-big' }, sum8.el)));
     box8.classList.add('vx-wide');
 
     // (6.12) lengths and the angle.
-    const la = num(2.6), lb = num(2.6), th12 = num(3.2), ab = num(2.6), cth = num(2.8), polar = num(3);
+    const la = num(0), lb = num(0), th12 = num(0), ab = num(0), cth = num(0), polar = num(0);
     const same = mark();
     const box12 = box('(6.12) lengths times cos θ',
-      h('span', {}, m('‖', ['a'], '‖ ‖', ['b'], '‖ cos θ = '), la.el, ' × ', lb.el, ' × cos ', th12.el),
-      h('span', {}, m('= '), ab.el, ' × ', cth.el, m(' = '), h('span', { class: 'vx-big' }, polar.el), ' ', same.el, h('span', { class: 'vx-hint' }, ' same as (6.8)')));
+      h('span', {}, t(m('‖', ['a'], '‖ ‖', ['b'], '‖ cos θ = ')), ' ', t(la.el, ' × ', lb.el), ' ', t(' × cos ', th12.el)),
+      h('span', {}, t(m('= '), ab.el, ' × ', cth.el), ' ', t(m(' = '), h('span', { class: 'vx-big' }, polar.el), ' ', same.el), ' ', h('span', { class: 'vx-hint' }, 'same as (6.8)')));
     box12.classList.add('vx-wide');
 
     // (6.13) the angle, and the sign in words.
@@ -200,7 +207,7 @@ export default defineFigure<State, Derived>({
           th13.set('undefined');
         } else {
           th12.set(fmtAngle(d.theta));
-          cth.set(fmt(d.cos ?? 0, 3));
+          cth.set(paren(fmt(d.cos ?? 0, 3)));
           polar.set(fmt(d.polar ?? 0));
           cos13.set(fmt(d.cos ?? 0, 3));
           th13.set(fmtAngle(d.theta));
@@ -243,7 +250,7 @@ export default defineFigure<State, Derived>({
     const stage = new VectorStage(kit, ctx.requestRender, 2);
     const a = kit.arrow({ color: 'a', label: 'a', key: 'a', radius: 0.02 });
     const b = kit.arrow({ color: 'b', label: 'b', key: 'b', radius: 0.02 });
-    const wedge = new Fill(kit, WEDGE_N, 'ok', 0.3);
+    const wedge = new Fill(kit, WEDGE_N, 'ok', 0.38);
     const arc = new Segments(kit, WEDGE_N + 4, 'ok', 1);
     const disc = new Fill(kit, 64, 'grid', 0.16);
     const rim = new Segments(kit, 64, 'grid', 0.9);
@@ -273,8 +280,8 @@ export default defineFigure<State, Derived>({
         const th = d.theta as number;
         const aH = d.aHat as Vec3, w = d.w as Vec3;
         const r = Math.min(0.42 * k, 0.6 * Math.min(d.aLen, d.bLen));
-        const at = (t: number, rr: number): Vec3 => {
-          const c = Math.cos(t), sn = Math.sin(t);
+        const at = (ang: number, rr: number): Vec3 => {
+          const c = Math.cos(ang), sn = Math.sin(ang);
           return [rr * (c * aH[0] + sn * w[0]), rr * (c * aH[1] + sn * w[1]), rr * (c * aH[2] + sn * w[2])];
         };
         if (d.sign === 'zero') {
@@ -304,8 +311,8 @@ export default defineFigure<State, Derived>({
         const n = 48;
         let p0: Vec3 = [R * f.t[0], R * f.t[1], R * f.t[2]];
         for (let i = 1; i <= n; i++) {
-          const t = (2 * Math.PI * i) / n;
-          const c = Math.cos(t), sn = Math.sin(t);
+          const ang = (2 * Math.PI * i) / n;
+          const c = Math.cos(ang), sn = Math.sin(ang);
           const p: Vec3 = [R * (c * f.t[0] + sn * f.u[0]), R * (c * f.t[1] + sn * f.u[1]), R * (c * f.t[2] + sn * f.u[2])];
           disc.tri([0, 0, 0], p0, p);
           rim.seg(p0, p);

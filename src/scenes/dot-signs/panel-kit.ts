@@ -7,9 +7,10 @@ const CSS = `
 .vx-eqs { display: flex; flex-wrap: wrap; gap: 0.45rem; align-items: stretch; margin: 0.3rem 0; }
 .vx-box { border: 1px solid var(--border); border-radius: 6px; padding: 0.3em 0.6em; display: flex; flex-direction: column;
   justify-content: center; gap: 0.15em; min-width: 0; }
-.vx-box.vx-wide { flex: 1 1 20em; }
+.vx-box.vx-wide { flex: 1 1 17em; }
+.vx-t { white-space: nowrap; }
 .vx-eqno { color: var(--muted); font-size: 0.78em; letter-spacing: 0.01em; }
-.vx-line { white-space: nowrap; font-variant-numeric: tabular-nums; }
+.vx-line { font-variant-numeric: tabular-nums; }
 .vx-num { display: inline-block; text-align: end; font-variant-numeric: tabular-nums; }
 .vx-big { font-weight: 700; font-size: 1.08em; }
 .vx-sign { display: inline-flex; flex-wrap: wrap; align-items: baseline; gap: 0 0.45em; font-weight: 700; padding: 0.15em 0.7em;
@@ -23,7 +24,6 @@ const CSS = `
 .vx-group > .vx-muted { font-size: 0.85em; margin-right: 0.1em; }
 .vx-hint { color: var(--muted); font-size: 0.85em; }
 @container fig (max-width: 559px) {
-  .vx-line { white-space: normal; }
   .vx-box.vx-wide { flex-basis: 100%; }
 }
 `;
@@ -34,11 +34,11 @@ export function styleElement(): HTMLStyleElement {
 
 export const fmtVec = (v: Vec3, digits = 2): string => `(${fmt(v[0], digits)}, ${fmt(v[1], digits)}, ${fmt(v[2], digits)})`;
 
-/** Math text: strings are italic serif, ['a'] is a bold vector name, [['a', 'key-a']] a coloured bold vector name. */
-export function m(...parts: (string | [string] | [string, string])[]): HTMLElement {
+/** Math text: strings are italic serif, ['a'] is a bold vector name, ['a', 'key-a'] a coloured one; nodes go in as is. */
+export function m(...parts: (string | Node | [string] | [string, string])[]): HTMLElement {
   const el = h('span', { class: 'm' });
   for (const p of parts) {
-    if (typeof p === 'string') el.append(p);
+    if (typeof p === 'string' || p instanceof Node) el.append(p);
     else el.append(h('b', p[1] ? { class: p[1] } : {}, p[0]));
   }
   return el;
@@ -79,6 +79,11 @@ export function classSetter(el: HTMLElement, base: string): (cls: string) => voi
     last = cls;
     el.className = `${base} ${cls}`;
   };
+}
+
+/** Children kept on one line (an equation's term): lines break only between terms. */
+export function t(...children: (Node | string)[]): HTMLElement {
+  return h('span', { class: 'vx-t' }, ...children);
 }
 
 /** A plain button. */

@@ -16,7 +16,7 @@ import {
   MeshBasicMaterial,
   type PerspectiveCamera,
 } from 'three';
-import { frameMatrix, length, multiply, orthonormalFrame, scale, translation, unitize, type Vec3 } from '../../math/index.ts';
+import { frameMatrix, length, multiply, orthonormalFrame, rotationY, scale, translation, unitize, type Vec3 } from '../../math/index.ts';
 import type { Palette } from '../../embed/palette.ts';
 import type { Arrow, Kit, Label } from '../kit.ts';
 
@@ -24,6 +24,13 @@ type ColorName = keyof Palette;
 
 /** The runtime looks at (0, TARGET_Y, 0) (runtime.ts); the rig scales about that point so the view stays centred. */
 const TARGET_Y = 0.15;
+const DEG = Math.PI / 180;
+/** The runtime's starting azimuth (runtime.ts) and ours: from the front left, where the chapter's running example
+ *  a = (1, 2, 2), b = (3, 0, 4) and the try-links' planes face the reader (from 35° they are seen edge-on). */
+const RUNTIME_AZIMUTH = 35;
+export const VIEW_AZIMUTH = -30;
+/** A unit vector from the origin toward the starting camera (azimuth VIEW_AZIMUTH, elevation 20°). */
+export const TOWARD_VIEWER: Vec3 = [Math.cos(20 * DEG) * Math.sin(VIEW_AZIMUTH * DEG), Math.sin(20 * DEG), Math.cos(20 * DEG) * Math.cos(VIEW_AZIMUTH * DEG)];
 /** At s = 1 a vector this long fits the default view with room for its label. */
 const FIT = 1.25;
 
@@ -281,8 +288,10 @@ export class VectorStage {
 
   private apply(s: number): void {
     this.s = s;
-    // Scale about the look-at point: the camera backs away along its line of sight, its aim unchanged.
-    this.kit.place(this.rig, multiply(translation(0, TARGET_Y, 0), multiply(scale(s, s, s), translation(0, -TARGET_Y, 0))));
+    // Turn about the vertical through the look-at point (the starting azimuth) and scale about it: the camera backs
+    // away along its line of sight, its aim unchanged. The framework's orbit still turns the camera inside the rig.
+    const turn = rotationY((VIEW_AZIMUTH - RUNTIME_AZIMUTH) * DEG);
+    this.kit.place(this.rig, multiply(translation(0, TARGET_Y, 0), multiply(turn, multiply(scale(s, s, s), translation(0, -TARGET_Y, 0)))));
     this.rig.updateMatrixWorld(true);
   }
 

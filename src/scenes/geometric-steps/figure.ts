@@ -132,11 +132,11 @@ export default defineFigure<State, Derived>({
           m.el.classList.toggle('current', i + 1 === s.step);
         });
         product.update(d.applied);
-        productCaption.set(s.step === 0 || s.step === 5 ? 'R(θ, v) = S₅S₄S₃S₂S₁ =' : `S${'₁₂₃₄₅'[upto - 1]}⋯S₁ =`);
+        productCaption.set(s.step === 0 || s.step === 5 ? 'R(θ, v) = S₅S₄S₃S₂S₁ =' : upto === 1 ? 'S₁ =' : `S${'₁₂₃₄₅'[upto - 1]}⋯S₁ =`);
         dText.set(fmt(d.d, 3));
         phiX.set(fmtDeg(d.phiX, 1));
         phiY.set(fmtDeg(d.phiY, 1));
-        note.set(d.d === 0 ? 'v = ±x: d = 0, no x-rotation is needed' : 'v_xz = (x, 0, d)');
+        note.set(d.d === 0 ? 'v = ±x: d = 0, no x-rotation is needed' : 'after step 1, v′ = (x, 0, d)');
         note.el.classList.toggle('on', d.d === 0);
         words.set(WORDS[s.step] ?? '');
       },
@@ -148,7 +148,7 @@ export default defineFigure<State, Derived>({
     const scene = kit.scene();
     scene.add(kit.axes(1.35), kit.unitSphere(1));
     const v = kit.arrow({ color: 'v', label: 'v', key: 'v', radius: 0.026 });
-    const carried = kit.arrow({ color: 'accent', label: 'v′', radius: 0.018 });
+    const carried = kit.arrow({ color: 'a', label: 'v′', radius: 0.018 });
     const proj = kit.arrow({ color: 'muted', label: 'v_yz', radius: 0.01, faint: true });
     const ghost = kit.letterF({ at: F_AT, size: F_SIZE, ghost: true });
     const f = kit.letterF({ at: F_AT, size: F_SIZE });

@@ -6,6 +6,7 @@ import { fmt, fmtDeg, h, liveText, segmented, slider } from '../../embed/dom.ts'
 import { MatrixView } from '../../embed/matrix-view.ts';
 import type { Label } from '../kit.ts';
 import { schema } from './state.ts';
+import { tube, type Tube } from '../axis-rotations/tube.ts';
 
 type Pair = 'y-x' | 'z-z';
 
@@ -42,8 +43,8 @@ const X4 = [1, 0, 0, 1] as const;
 // The two copies sit left and right as seen from the default camera (azimuth 35°), a little below the centre.
 const AZ = 35 * DEG;
 const RIGHT: Vec3 = [Math.cos(AZ), 0, -Math.sin(AZ)];
-const OFFSET = 1.3;
-const SIZE = 0.72; // each copy's scale
+const OFFSET = 1.2;
+const SIZE = 0.66; // each copy's scale
 const CENTRES: readonly Vec3[] = [
   [-OFFSET * RIGHT[0], -0.25, -OFFSET * RIGHT[2]],
   [OFFSET * RIGHT[0], -0.25, OFFSET * RIGHT[2]],
@@ -230,7 +231,7 @@ export default defineFigure<State, Derived>({
       ghost: ReturnType<typeof kit.letterF>;
       f: ReturnType<typeof kit.letterF>;
       image: ReturnType<typeof kit.arrow>;
-      route: ReturnType<typeof kit.polyline>;
+      route: Tube;
       end: ReturnType<typeof kit.dot>;
       title: Label;
       formula: HTMLElement[];
@@ -252,7 +253,7 @@ export default defineFigure<State, Derived>({
       kit.place(ghost, base);
       const image = kit.arrow({ color: 'x', radius: 0.018, label: 'x' });
       image.label!.el.append('′');
-      const route = kit.polyline(2 * ROUTE_POINTS, 'a');
+      const route = tube(kit, 2 * ROUTE_POINTS, 'a', 0.009);
       const end = kit.dot('a', 0.035);
       const start = kit.dot('ghost', 0.03);
       kit.place(start, translation(c[0] + SIZE, c[1], c[2]));

@@ -143,15 +143,18 @@ export default defineFigure<State, Derived>({
       next[i] = x;
       ctx.setState({ offset: next });
     };
-    const mk = (name: string, cls: string, min: number, max: number, step: number, value: number, on: (x: number) => void) =>
-      slider({ label: h('span', { class: `m ${cls}` }, name), min, max, step, value, format: (x) => fmt(x, 2), onInput: on });
+    const mk = (name: string, cls: string, min: number, max: number, value: number, on: (x: number) => void) => {
+      const sl = slider({ label: h('span', { class: `m ${cls}` }, name), min, max, step: 0.05, value, format: (x) => fmt(x, 2), onInput: on });
+      sl.el.classList.add('sc-slider');
+      return sl;
+    };
     const s0 = ctx.getState();
-    const sh = mk('h', 'key-x', 0.05, 3, 0.05, s0.scale[0], (x) => setScale(0, x));
-    const sv = mk('v', 'key-y', 0.05, 3, 0.05, s0.scale[1], (x) => setScale(1, x));
-    const sd = mk('d', 'key-z', 0.05, 3, 0.05, s0.scale[2], (x) => setScale(2, x));
-    const oa = mk('a', '', -3, 3, 0.05, s0.offset[0], (x) => setOffset(0, x));
-    const ob = mk('b', '', -3, 3, 0.05, s0.offset[1], (x) => setOffset(1, x));
-    const oc = mk('c', '', -3, 3, 0.05, s0.offset[2], (x) => setOffset(2, x));
+    const sh = mk('h', 'key-x', 0.05, 3, s0.scale[0], (x) => setScale(0, x));
+    const sv = mk('v', 'key-y', 0.05, 3, s0.scale[1], (x) => setScale(1, x));
+    const sd = mk('d', 'key-z', 0.05, 3, s0.scale[2], (x) => setScale(2, x));
+    const oa = mk('a', '', -3, 3, s0.offset[0], (x) => setOffset(0, x));
+    const ob = mk('b', '', -3, 3, s0.offset[1], (x) => setOffset(1, x));
+    const oc = mk('c', '', -3, 3, s0.offset[2], (x) => setOffset(2, x));
     const link = toggle('Link h = v = d', 'Linked: S(s)', (on) => {
       linked = on;
       link.set(on);
@@ -164,8 +167,8 @@ export default defineFigure<State, Derived>({
     const order = segmented<Order>(
       'Order of S and T',
       [
-        { value: 'scale-then-translate', text: 'Scale, then translate (TS)', title: 'M = T S: S acts first' },
-        { value: 'translate-then-scale', text: 'Translate, then scale (ST)', title: 'M = S T: T acts first' },
+        { value: 'scale-then-translate', text: 'TS: scale first', title: 'M = T S: the matrix nearest the point, S, acts first' },
+        { value: 'translate-then-scale', text: 'ST: translate first', title: 'M = S T: the matrix nearest the point, T, acts first' },
       ],
       (v) => ctx.setState({ order: v }),
     );
@@ -174,56 +177,47 @@ export default defineFigure<State, Derived>({
       b.addEventListener('click', () => ctx.setState(partial));
       return b;
     };
-    const demos = h(
-      'span',
-      { class: 'row', style: 'margin: 0' },
-      demo('Squash the ball', 'S(1.4, 0.5, 1.4): volume × 0.98, the same amount of ball', { scale: [1.4, 0.5, 1.4], offset: [0, 0, 0], order: 'scale-then-translate' }),
-      demo('S(2), then T(3, 0, 0)', 'TS: the centre lands at (3, 0, 0)', { scale: [2, 2, 2], offset: [3, 0, 0], order: 'scale-then-translate' }),
-      demo('T(3, 0, 0), then S(2)', 'ST: the centre lands at (6, 0, 0)', { scale: [2, 2, 2], offset: [3, 0, 0], order: 'translate-then-scale' }),
-      demo('Reset', 'Back to the starting state', { ...schema.defaults }),
+    const group = (...kids: Node[]) => h('span', { class: 'row sc-group' }, ...kids);
+    // Figure-local layout: sliders two to a row in the narrow side column.
+    const style = h('style', {}, `.sc-group { margin: 0; } .sc-slider input { width: 7.5em; }
+@container fig (max-width: 559px) { .sc-slider input { width: 4.9em; } .sc-slider .readout { min-width: 2.9em; }
+  .sc-mats { gap: 0.3em 0.4em; } .sc-mats .matrix { --cell-w: 2.8em; } }`);
+    ctx.controls.append(
+      style,
+      group(sh.el, sv.el, sd.el, oa.el, ob.el, oc.el),
+      group(order.el, link.el),
+      group(
+        demo('Squash the ball', 'S(1.4, 0.5, 1.4): volume × 0.98, the same amount of ball', { scale: [1.4, 0.5, 1.4], offset: [0, 0, 0], order: 'scale-then-translate' }),
+        demo('S(2), then T(3, 0, 0)', 'TS: the centre lands at (3, 0, 0)', { scale: [2, 2, 2], offset: [3, 0, 0], order: 'scale-then-translate' }),
+        demo('T(3, 0, 0), then S(2)', 'ST: the centre lands at (6, 0, 0)', { scale: [2, 2, 2], offset: [3, 0, 0], order: 'translate-then-scale' }),
+        demo('Reset', 'Back to the starting state', { ...schema.defaults }),
+      ),
     );
-    const group = (...kids: Node[]) => h('span', { class: 'row', style: 'margin: 0' }, ...kids);
-    ctx.controls.append(group(sh.el, sv.el, sd.el, link.el), group(oa.el, ob.el, oc.el), order.el, demos);
 
     const hover = (key: string | null) => ctx.highlight(key);
     const rows = ['h', 'v', 'd', null] as const;
-    const sCap = liveText('');
-    const tCap = liveText('');
-    const capS = h('span', {}, sCap.el, ' =');
-    const capT = h('span', {}, tCap.el, ' =');
-    capS.style.display = capT.style.display = 'inline-block';
-    capS.style.minWidth = capT.style.minWidth = '8.6em';
-    capS.style.textAlign = capT.style.textAlign = 'end';
-    const mS = new MatrixView({ label: 'S of h, v, d, 4 by 4', rows: 4, cols: 4, caption: capS, rowKeys: rows, onHover: hover });
-    const mT = new MatrixView({ label: 'T of a, b, c, 4 by 4', rows: 4, cols: 4, caption: capT });
-    const tsBadge = liveText('badge');
-    const stBadge = liveText('badge');
-    const capTS = h('span', {}, 'T S =');
-    const capST = h('span', {}, 'S T =');
-    for (const c of [capTS, capST]) {
-      c.style.display = 'inline-block';
-      c.style.minWidth = '8.6em';
-      c.style.textAlign = 'end';
-    }
-    const mTS = new MatrixView({ label: 'T times S: scale, then translate', rows: 4, cols: 4, caption: capTS, rowKeys: rows, onHover: hover });
-    const mST = new MatrixView({ label: 'S times T: translate, then scale', rows: 4, cols: 4, caption: capST, rowKeys: rows, onHover: hover });
-    const product = (m: MatrixView, badge: HTMLElement) => h('span', { class: 'row', style: 'margin: 0; gap: 0.4em' }, m.el, badge);
+    const mS = new MatrixView({ label: 'S of h, v, d, 4 by 4', rows: 4, cols: 4, caption: 'S(h, v, d) =', rowKeys: rows, onHover: hover });
+    const mT = new MatrixView({ label: 'T of a, b, c, 4 by 4', rows: 4, cols: 4, caption: 'T(a, b, c) =' });
+    const capTS = liveText('');
+    const capST = liveText('');
+    const mTS = new MatrixView({ label: 'T times S: scale, then translate', rows: 4, cols: 4, caption: capTS.el, rowKeys: rows, onHover: hover });
+    const mST = new MatrixView({ label: 'S times T: translate, then scale', rows: 4, cols: 4, caption: capST.el, rowKeys: rows, onHover: hover });
     const centre = liveText('cell');
-    centre.el.style.minWidth = '9.5em';
+    centre.el.style.minWidth = '9.8em';
     const det = liveText('cell');
-    det.el.style.minWidth = '3.2em';
+    det.el.style.minWidth = '2.6em';
     const volume = liveText('badge');
     const same = liveText('yes');
     const sameText = liveText('');
     sameText.el.style.color = 'var(--muted)';
     ctx.panel.append(
-      h('div', { class: 'row' }, mS.el, mT.el),
-      h('div', { class: 'row' }, product(mTS, tsBadge.el), product(mST, stBadge.el)),
+      h('div', { class: 'row sc-mats' }, mS.el, mT.el),
+      h('div', { class: 'row sc-mats' }, mTS.el, mST.el),
+      h('div', { class: 'row' }, h('span', { class: 'check', title: 'where the centre of the sphere lands' }, h('span', { class: 'm' }, 'M'), ' [0 0 0 1]ᵀ =', centre.el)),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, h('span', { class: 'm' }, 'M'), ' [0 0 0 1]ᵀ = centre', centre.el),
         h('span', { class: 'check' }, h('span', { class: 'm' }, 'det S = h v d ='), det.el, volume.el),
+        h('span', { class: 'check' }, h('span', { class: 'm' }, 'T S = S T'), same.el, sameText.el),
       ),
-      h('div', { class: 'row' }, h('span', { class: 'check' }, h('span', { class: 'm' }, 'T S = S T'), same.el), sameText.el),
     );
 
     let lastTs: boolean | null = null;
@@ -240,23 +234,18 @@ export default defineFigure<State, Derived>({
           link.set(false);
         }
         order.set(s.order);
-        sCap.set(d.uniform ? `S(${num(s.scale[0])})` : `S(${num(s.scale[0])}, ${num(s.scale[1])}, ${num(s.scale[2])})`);
-        tCap.set(`T${numVec(s.offset)}`);
         mS.update(d.S);
         mT.update(d.T);
         mTS.update(d.TS);
         mST.update(d.ST);
         const ts = s.order !== 'translate-then-scale';
-        mTS.setDim(!ts);
-        mST.setDim(ts);
-        tsBadge.set(ts ? 'applied: S acts first' : 'other order');
-        stBadge.set(ts ? 'other order' : 'applied: T acts first');
         if (ts !== lastTs) {
           lastTs = ts;
-          for (const [b, on] of [[tsBadge.el, ts], [stBadge.el, !ts]] as const) {
-            b.style.color = on ? 'var(--accent)' : '';
-            b.style.borderColor = on ? 'var(--accent)' : '';
-          }
+          mTS.setDim(!ts);
+          mST.setDim(ts);
+          // The applied product is M; the other order stays in view, dimmed, for comparison.
+          capTS.set(ts ? 'M = T S =' : 'T S =');
+          capST.set(ts ? 'S T =' : 'M = S T =');
         }
         centre.set(fmtVec(d.centre));
         det.set(fmt(d.det));
@@ -264,11 +253,7 @@ export default defineFigure<State, Derived>({
         const commute = d.orderGap < 1e-12;
         same.set(commute ? '✓' : '✗');
         same.el.className = commute ? 'yes' : 'no';
-        sameText.set(
-          commute
-            ? 'here the order makes no difference'
-            : `column 4 differs: TS has (a, b, c) = ${numVec(d.tsCol)}, ST has S (a, b, c) = ${numVec(d.stCol)}`,
-        );
+        sameText.set(commute ? 'same here' : 'column 4 differs');
       },
       highlight(key) {
         mS.highlight(key);

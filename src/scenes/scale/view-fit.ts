@@ -112,7 +112,7 @@ export class ViewFit {
       const across = (Math.abs(ox * right.x + oy * right.y + oz * right.z) + r) / ASPECT;
       const upDown = Math.abs(ox * up2.x + oy * up2.y + oz * up2.z) + r;
       const toward = Math.max(0, ox * dir.x + oy * dir.y + oz * dir.z) * TAN_HALF_FOV; // nearer things look larger
-      const n = Math.max(across, upDown) + toward;
+      const n = (Math.max(across, upDown) + toward) * 1.05;
       if (n > need) need = n;
     }
     return need;
@@ -125,19 +125,27 @@ export class ViewFit {
       return false;
     }
     const cam = this.camera;
-    let lo0 = Infinity, lo1 = Infinity, lo2 = Infinity, hi0 = -Infinity, hi1 = -Infinity, hi2 = -Infinity;
-    for (let i = 0; i < this.count; i++) {
-      const k = 4 * i, r = this.items[k + 3];
-      lo0 = Math.min(lo0, this.items[k] - r);
-      hi0 = Math.max(hi0, this.items[k] + r);
-      lo1 = Math.min(lo1, this.items[k + 1] - r);
-      hi1 = Math.max(hi1, this.items[k + 1] + r);
-      lo2 = Math.min(lo2, this.items[k + 2] - r);
-      hi2 = Math.max(hi2, this.items[k + 2] + r);
-    }
     if (this.count === 0) return false;
+    // The middle of the content as the camera sees it (across, up and along the view), on a quarter-unit grid.
+    const { right, up2, dir } = cam;
+    let lr = Infinity, hr = -Infinity, lu = Infinity, hu = -Infinity, ld = Infinity, hd = -Infinity;
+    for (let i = 0; i < this.count; i++) {
+      const k = 4 * i, x = this.items[k], y = this.items[k + 1], z = this.items[k + 2], r = this.items[k + 3];
+      const pr = x * right.x + y * right.y + z * right.z;
+      const pu = x * up2.x + y * up2.y + z * up2.z;
+      const pd = x * dir.x + y * dir.y + z * dir.z;
+      lr = Math.min(lr, pr - r);
+      hr = Math.max(hr, pr + r);
+      lu = Math.min(lu, pu - r);
+      hu = Math.max(hu, pu + r);
+      ld = Math.min(ld, pd - r);
+      hd = Math.max(hd, pd + r);
+    }
+    const mr = (lr + hr) / 2, mu = (lu + hu) / 2, md = (ld + hd) / 2;
     const q = (x: number) => Math.round(x * 4) / 4;
-    const tx = q((lo0 + hi0) / 2), ty = q((lo1 + hi1) / 2), tz = q((lo2 + hi2) / 2);
+    const tx = q(right.x * mr + up2.x * mu + dir.x * md);
+    const ty = q(right.y * mr + up2.y * mu + dir.y * md);
+    const tz = q(right.z * mr + up2.z * mu + dir.z * md);
     const needNew = this.need(tx, ty, tz);
     const needNow = this.need(cam.target.x, cam.target.y, cam.target.z);
     if (needNow <= cam.radius && needNew > 0.58 * cam.radius) return false;

@@ -1,0 +1,123 @@
+// The flagship's budgets (issue 4): main-thread time per pointermove while dragging the axis, no long task, a flat
+// heap over 5,000 moves, and the size of the JavaScript (the <tg-figure> entry without three; everything).
+import { readdirSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import type { Browser, CDPSession, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchChromium } from './harness.ts';
+
+const DIST = resolve(import.meta.dirname, '../../dist');
+
+interface Fig extends HTMLElement {
+  state: Record<string, unknown>;
+  status: string;
+  handlePosition(id: string): { x: number; y: number } | null;
+}
+
+async function metric(cdp: CDPSession, name: string): Promise<number> {
+  const { metrics } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
+  return metrics.find((m) => m.name === name)!.value;
+}
+
+/** Moves the mouse n times around a small circle about (cx, cy) (the axis tip stays on the front of the sphere). */
+async function circle(page: Page, cx: number, cy: number, n: number, offset = 0): Promise<void> {
+  for (let i = 0; i < n; i++) {
+    const a = ((i + offset) / 60) * 2 * Math.PI;
+    await page.mouse.move(cx + 30 * Math.cos(a), cy + 30 * Math.sin(a));
+  }
+}
+
+describe('arbitrary-axis budgets', () => {
+  let browser: Browser;
+  let page: Page;
+  let cdp: CDPSession;
+  let start: { x: number; y: number };
+
+  beforeAll(async () => {
+    browser = await launchChromium();
+    const context = await browser.newContext({ viewport: { width: 1000, height: 900 } });
+    page = await context.newPage();
+    await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+    await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live');
+    await page.waitForTimeout(300);
+    cdp = await context.newCDPSession(page);
+    await cdp.send('Performance.enable');
+    await page.evaluate(() => {
+      const w = window as unknown as { __long: number[] };
+      w.__long = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) w.__long.push(e.duration);
+      }).observe({ type: 'longtask', buffered: false });
+    });
+    start = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    await circle(page, start.x, start.y, 30); // warm up (shader compile happened at mount; JIT here)
+    await page.evaluate(() => ((window as unknown as { __long: number[] }).__long.length = 0));
+  });
+
+  afterAll(async () => {
+    await page?.mouse.up().catch(() => {});
+    await browser?.close();
+  });
+
+  it('≤ 2 ms of main-thread time per pointermove over a 300-move drag, and no task over 50 ms', async () => {
+    const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
+    const t0 = await metric(cdp, 'TaskDuration');
+    await circle(page, start.x, start.y, 300, 30);
+    const t1 = await metric(cdp, 'TaskDuration');
+    const perMoveMs = ((t1 - t0) * 1000) / 300;
+    const long = await page.evaluate(() => (window as unknown as { __long: number[] }).__long);
+    const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
+    const frames = await page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
+    console.log(`[flagship] main-thread time per pointermove: ${perMoveMs.toFixed(3)} ms; long tasks: ${JSON.stringify(long)}; frames so far ${frames}`);
+    expect(axis1).not.toEqual(axis0);
+    expect(perMoveMs).toBeLessThanOrEqual(2);
+    expect(long.filter((d) => d > 50)).toEqual([]);
+  });
+
+  it('the JS heap after 5,000 drag moves is within 2 MB of its value after the first 500', async () => {
+    const heap = async () => {
+      await cdp.send('HeapProfiler.collectGarbage');
+      return metric(cdp, 'JSHeapUsedSize');
+    };
+    await circle(page, start.x, start.y, 500);
+    const h500 = await heap();
+    await circle(page, start.x, start.y, 4500, 500);
+    const h5000 = await heap();
+    console.log(`[flagship] heap after 500 moves ${(h500 / 1e6).toFixed(2)} MB, after 5,000 ${(h5000 / 1e6).toFixed(2)} MB`);
+    expect(h5000 - h500).toBeLessThan(2 * 1024 * 1024);
+  }, 600_000);
+});
+
+describe('JavaScript size', () => {
+  const gz = (file: string) => gzipSync(readFileSync(file)).length;
+  const assets = readdirSync(resolve(DIST, 'assets')).filter((f) => f.endsWith('.js'));
+
+  it('the <tg-figure> entry (define chunk and its static imports) is ≤ 60 KB gzip and has no three.js', () => {
+    const define = assets.find((f) => f.startsWith('define-'));
+    expect(define, 'a define-*.js chunk').toBeTruthy();
+    const seen = new Set<string>();
+    const visit = (f: string) => {
+      if (seen.has(f)) return;
+      seen.add(f);
+      const text = readFileSync(resolve(DIST, 'assets', f), 'utf8');
+      // static imports only: `import … from "./x.js"` / `import "./x.js"` (dynamic import() chunks are lazy)
+      for (const m of text.matchAll(/(?:^|[;}\n])\s*import\s*(?:[^'"();]*?from\s*)?["']\.\/([^"']+\.js)["']/g)) visit(m[1]);
+    };
+    visit(define!);
+    const total = [...seen].reduce((s, f) => s + gz(resolve(DIST, 'assets', f)), 0);
+    const text = [...seen].map((f) => readFileSync(resolve(DIST, 'assets', f), 'utf8')).join('\n');
+    console.log(`[size] tg-figure entry: ${[...seen].join(', ')} = ${(total / 1024).toFixed(1)} KB gzip`);
+    expect(total).toBeLessThanOrEqual(60 * 1024);
+    expect(text).not.toMatch(/WebGLRenderer|THREE\.WebGLRenderer|"WebGL2RenderingContext"/);
+  });
+
+  it('all JavaScript ≤ 250 KB gzip', () => {
+    const all = [...assets.map((f) => resolve(DIST, 'assets', f)), resolve(DIST, 'embed/tg-embed.js')];
+    const total = all.reduce((s, f) => s + gz(f), 0);
+    console.log(`[size] all JS: ${(total / 1024).toFixed(1)} KB gzip in ${all.length} files`);
+    expect(total).toBeLessThanOrEqual(250 * 1024);
+  });
+});
