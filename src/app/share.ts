@@ -100,7 +100,7 @@ async function copy(control: HTMLInputElement | HTMLTextAreaElement, label: stri
 function buildField(key: keyof ShareSnippets, label: string, help: string, multiline: boolean): HTMLElement {
   const id = `share-${key}`;
   const control = multiline
-    ? h('textarea', { id, class: 'share-code', readonly: true, rows: key === 'script' ? 3 : 4, spellcheck: 'false', 'aria-describedby': `${id}-help` })
+    ? h('textarea', { id, class: 'share-code', readonly: true, rows: key === 'script' ? 4 : 5, spellcheck: 'false', 'aria-describedby': `${id}-help` })
     : h('input', { id, class: 'share-code', type: 'text', readonly: true, spellcheck: 'false', 'aria-describedby': `${id}-help` });
   control.addEventListener('focus', () => control.select());
   const button = h('button', { type: 'button', class: 'share-copy', 'aria-describedby': id }, 'Copy');

@@ -120,14 +120,22 @@ export function segmented<V extends string | number>(label: string, options: rea
   };
 }
 
-/** A text cell that is written only when its text changes. */
-export function liveText(cls = ''): { el: HTMLElement; set(text: string): void } {
-  const el = h('span', { class: cls });
+/**
+ * A text span written only when its text changes. Give `width` (CSS, e.g. '6em') for a number that changes while
+ * dragging: it then becomes a fixed-size, strictly contained box, so writing it re-lays out nothing else.
+ */
+export function liveText(cls = '', width?: string): { el: HTMLElement; set(text: string): void } {
+  const text = document.createTextNode('');
+  const el = h('span', { class: width ? `${cls} fixed` : cls }, text);
+  if (width) el.style.width = width;
   let last = '';
   return {
     el,
-    set(text) {
-      if (text !== last) el.textContent = last = text;
+    set(t) {
+      if (t === last) return;
+      last = t;
+      if (text.parentNode !== el) el.replaceChildren(text); // someone wrote el.textContent directly
+      text.nodeValue = t;
     },
   };
 }

@@ -21,6 +21,7 @@ export interface MatrixViewOptions {
 export class MatrixView {
   readonly el: HTMLElement;
   private readonly cells: HTMLTableCellElement[] = [];
+  private readonly textNodes: Text[] = [];
   private readonly texts: string[] = [];
   private readonly digits: number;
   private readonly opts: MatrixViewOptions;
@@ -36,7 +37,10 @@ export class MatrixView {
     for (let r = 0; r < opts.rows; r++) {
       const tr = h('tr');
       for (let c = 0; c < opts.cols; c++) {
-        const td = h('td', { 'data-r': r, 'data-c': c }, '');
+        // Each number sits in a fixed-size, strictly contained box: writing it re-lays out that box only.
+        const text = document.createTextNode('');
+        const td = h('td', { 'data-r': r, 'data-c': c }, h('span', { class: 'num' }, text));
+        this.textNodes.push(text);
         const ck = opts.colKeys?.[c];
         const rk = opts.rowKeys?.[r];
         if (ck) td.dataset.ck = ck;
@@ -79,7 +83,7 @@ export class MatrixView {
       const s = fmt(values[i], this.digits);
       if (s !== this.texts[i]) {
         this.texts[i] = s;
-        this.cells[i].textContent = s;
+        this.textNodes[i].nodeValue = s;
       }
     }
   }

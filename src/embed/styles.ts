@@ -76,8 +76,10 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .bracket::before { left: 0; border-right: 0; }
 .bracket::after { right: 0; border-left: 0; }
 .matrix { border-collapse: collapse; table-layout: fixed; font-size: 0.82em; line-height: 1.3; }
-.matrix td { width: var(--cell-w, 3.3em); min-width: var(--cell-w, 3.3em); max-width: var(--cell-w, 3.3em); text-align: end;
-  padding: 0 0.25em; white-space: nowrap; border-radius: 2px; }
+.matrix td { padding: 0; border-radius: 2px; }
+.matrix .num { display: block; width: var(--cell-w, 3.3em); height: 1.3em; padding: 0 0.25em; text-align: end; white-space: nowrap;
+  contain: strict; overflow: hidden; }
+.fixed { display: inline-block; height: 1.35em; line-height: 1.35; white-space: nowrap; contain: strict; overflow: hidden; vertical-align: bottom; }
 .matrix td.lit, .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 45%, transparent); }
 .matrix-heads { display: flex; padding: 0 5px; font-size: 0.82em; }
 .matrix-heads .head { width: var(--cell-w, 3.3em); text-align: end; padding: 0 0.25em; font: italic 700 1em/1.2 Georgia, serif; }
@@ -104,7 +106,7 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
   .row { gap: 0.3em 0.5em; }
   .matrix-wrap { flex-direction: column; align-items: flex-start; gap: 0; }
   .matrix, .matrix-heads { font-size: 0.74em; }
-  .matrix td, .matrix-heads .head { padding: 0 0.15em; }
+  .matrix .num, .matrix-heads .head { padding: 0 0.15em; }
   .slider input { width: 7em; }
   .strip { font-size: 0.8em; }
 }

@@ -25,6 +25,7 @@ import {
 } from 'three';
 import { frameMatrix, length, multiply, orthonormalFrame, scale, translation, unitize, type Mat4, type Vec3 } from '../math/index.ts';
 import type { Palette } from '../embed/palette.ts';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { applyMatrix, toVector3 } from './adapter.ts';
 
 type ColorName = keyof Palette;
@@ -311,7 +312,7 @@ export class Kit {
    * The asymmetric object: a block letter "F" in the plane z = 0 (its stem along +y, its arms along +x), `size`
    * tall, with its lower-left corner at `at`. Its handedness shows at a glance, so any rotation is visible.
    */
-  letterF(o: { color?: ColorName; size?: number; at?: Vec3; ghost?: boolean } = {}): Group {
+  letterF(o: { color?: ColorName; size?: number; at?: Vec3; ghost?: boolean } = {}): Mesh {
     const s = o.size ?? 0.5;
     const at = o.at ?? [0, 0, 0];
     const t = s * 0.2; // stroke
@@ -321,19 +322,17 @@ export class Kit {
         ? new MeshBasicMaterial({ color: this.color(o.color ?? 'ghost'), transparent: true, opacity: 0.35, depthWrite: false })
         : new MeshLambertMaterial({ color: this.color(o.color ?? 'object') }),
     );
-    const g = new Group();
-    g.matrixAutoUpdate = false;
-    const box = (w: number, hgt: number, x: number, y: number) => {
-      const geo = this.track(new BoxGeometry(w, hgt, depth));
-      geo.translate(at[0] + x + w / 2, at[1] + y + hgt / 2, at[2]);
-      const m = new Mesh(geo, mat);
-      m.matrixAutoUpdate = false;
-      g.add(m);
-    };
-    box(t, s, 0, 0); // stem
-    box(s * 0.65, t, t, s - t); // top arm
-    box(s * 0.42, t, t, s * 0.45); // middle arm
-    return g;
+    const box = (w: number, hgt: number, x: number, y: number) => new BoxGeometry(w, hgt, depth).translate(at[0] + x + w / 2, at[1] + y + hgt / 2, at[2]);
+    const parts = [
+      box(t, s, 0, 0), // stem
+      box(s * 0.65, t, t, s - t), // top arm
+      box(s * 0.42, t, t, s * 0.45), // middle arm
+    ];
+    const geo = this.track(mergeGeometries(parts)); // one mesh, one draw call
+    for (const p of parts) p.dispose();
+    const m = new Mesh(geo, mat);
+    m.matrixAutoUpdate = false;
+    return m;
   }
 
   /** A small sphere (a point, a handle's knob). */

@@ -94,9 +94,8 @@ class SharedRenderer {
       gl.setPixelRatio(pr);
       gl.setSize(w, h, false);
     }
-    // The drawing buffer is not preserved between frames, so every visible view is drawn every frame.
-    gl.setScissorTest(false);
-    gl.clear(true, true, false);
+    // The drawing buffer is not preserved (the browser clears it after each composite), so every visible view is
+    // drawn every frame; each view clears only its own scissor rectangle (a full-canvas clear is wasted work).
     gl.setScissorTest(true);
     for (const view of this.views) {
       const r = view.stage.getBoundingClientRect();
@@ -105,6 +104,7 @@ class SharedRenderer {
       gl.setViewport(r.left, bottom, r.width, r.height);
       gl.setScissor(r.left, bottom, r.width, r.height);
       view.beforeRender(r.width, r.height);
+      gl.clear(true, true, false);
       gl.render(view.scene, view.camera);
     }
     gl.setScissorTest(false);

@@ -109,7 +109,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
       expect(await menu.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
     }
     await page.evaluate(() => document.getElementById('sec-6.4')!.scrollIntoView());
-    await page.waitForTimeout(300);
+    await page.waitForFunction(() => document.querySelector('.toc a[aria-current][href="#sec-6.4"]') !== null, undefined, { timeout: 20_000 });
     const current = await page.evaluate(() => [...document.querySelectorAll('.toc a[aria-current]')].map((a) => a.getAttribute('href')));
     expect(current).toContain('#sec-6.4');
     expect(current).not.toContain('#sec-6.3');

@@ -17,6 +17,8 @@ export default async function setup(project: TestProject) {
     const run = spawnSync(process.execPath, [resolve(root, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'warn', '--outDir', dist], {
       cwd: root,
       stdio: 'inherit',
+      // Vitest sets NODE_ENV=test; passed on, Vite would build with import.meta.env.DEV === true (not what ships).
+      env: { ...process.env, NODE_ENV: 'production' },
     });
     if (run.status !== 0) throw new Error(`vite build failed (exit ${run.status}); the page tests need the built site`);
     console.log(`[page tests] built dist/ in ${((Date.now() - started) / 1000).toFixed(1)} s`);

@@ -31,7 +31,7 @@ describe('(6.16) a × b as the determinant |x y z; a; b|', () => {
     fc.assert(
       fc.property(ints(15), ints(15), (a, b) => {
         const c = cross(a, b);
-        [X, Y, Z].forEach((e, i) => expect(c[i]).toBe(det3Sarrus([...e, ...a, ...b])));
+        [X, Y, Z].forEach((e, i) => expect([c[i] as number]).toBeCloseArray([det3Sarrus([...e, ...a, ...b])], 0));
       }),
       { numRuns: 1000 },
     );

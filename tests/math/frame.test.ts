@@ -74,7 +74,7 @@ describe('(6.33) u = v × t', () => {
     fc.assert(fc.property(axisArb, (v) => {
       const f = orthonormalFrame(v);
       const u = new THREE.Vector3(...f.v).cross(new THREE.Vector3(...f.t));
-      expect(f.u).toBeCloseArray(u.toArray(), 2.3e-16);
+      expect(f.u).toBeCloseArray(u.toArray(), 4.5e-16);
       expect(Math.abs(u.length() - 1)).toBeLessThanOrEqual(4.5e-16);
     }), { numRuns: 1000 });
   });

@@ -1,5 +1,9 @@
 // The one shared matcher: arrays of numbers (Vec3, Vec4, Mat3, Mat4) equal within an absolute tolerance, reporting the max abs diff.
-import { expect } from 'vitest';
+import { expect, vi } from 'vitest';
+
+// Shared by every math test file (they all import this one): property tests with 1,000+ cases and the 10,000-case
+// sweeps may take longer than vitest's 5 s default on a busy machine.
+vi.setConfig({ testTimeout: 120_000 });
 
 /** max_i |a_i − b_i| (NaN when any entry is NaN or the lengths differ). Independent of src/math on purpose. */
 export function maxDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {

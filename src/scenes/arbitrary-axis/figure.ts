@@ -137,15 +137,12 @@ export default defineFigure<State, Derived>({
     const mR = new MatrixView({ label: 'R, columns t, u, v', rows: 4, cols: 4, caption: caption('= R'), colKeys: ['t', 'u', 'v', null], onHover: hover });
     const mRz = new MatrixView({ label: 'R of theta and z', rows: 4, cols: 4, caption: caption('R(θ, ', ['z'], ')') });
     const mRt = new MatrixView({ label: 'R transpose, rows t, u, v', rows: 4, cols: 4, caption: caption('R', 'ᵀ'), rowKeys: ['t', 'u', 'v', null], onHover: hover });
-    const orth = liveText('cell');
-    orth.el.style.minWidth = '7.5em';
-    const det = liveText('cell');
-    det.el.style.minWidth = '5.5em';
+    const orth = liveText('cell', '7em');
+    const det = liveText('cell', '5em');
     const orthMark = liveText('yes');
     const detMark = liveText('yes');
     const frameCase = liveText('badge');
-    const yxv = liveText('cell');
-    yxv.el.style.minWidth = '3em';
+    const yxv = liveText('cell', '2.8em');
     ctx.panel.append(
       h('div', { class: 'row eq' }, mProduct.el, mR.el, mRz.el, mRt.el),
       h('div', { class: 'row' },

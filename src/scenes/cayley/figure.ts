@@ -214,7 +214,7 @@ export default defineFigure<State, Derived>({
     const detBook = liveText('cell');
     const detFixed = liveText('cell');
     const detFixedMark = liveText('yes');
-    for (const t of [normText, theta, thetaAc, detIX, detBook, detFixed]) t.el.style.minWidth = '4.2em';
+    for (const t of [normText, theta, thetaAc, detIX]) t.el.style.minWidth = '4.2em';
     backErr.el.style.minWidth = '6.5em';
     const mark = (t: { el: HTMLElement; set(x: string): void }, ok: boolean) => {
       t.set(ok ? '✓' : '✗');
@@ -222,11 +222,11 @@ export default defineFigure<State, Derived>({
     };
     const muted = 'color: var(--muted)';
     ctx.panel.append(
-      h('div', { class: 'row' }, mX.el, mQ.el, mV.el, mBack.el, h('span', { class: 'check' }, backMark.el)),
+      h('div', { class: 'row' }, mX.el, mQ.el, mV.el, mBack.el),
       h('div', { class: 'row' },
         h('span', { class: 'check' }, math('‖', ['v'], '‖ ='), normText.el),
         h('span', { class: 'check' }, math('θ = 2 atan‖', ['v'], '‖ ='), theta.el),
-        h('span', { class: 'check' }, '(6.50)', math('arccos((1 − ', ['v'], '·', ['v'], ')/(1 + ', ['v'], '·', ['v'], ')) ='), thetaAc.el, thetaMark.el),
+        h('span', { class: 'check', style: 'flex-wrap: wrap' }, '(6.50)', math('arccos((1 − ', ['v'], '·', ['v'], ')/(1 + ', ['v'], '·', ['v'], ')) ='), h('span', { class: 'check' }, thetaAc.el, thetaMark.el)),
       ),
       h('div', { class: 'row' },
         h('span', { class: 'check' }, math('det(I − ', Xv(), ') = 1 + ', ['v'], '·', ['v'], ' ='), detIX.el, detIXMark.el),
@@ -235,7 +235,7 @@ export default defineFigure<State, Derived>({
         h('span', { class: 'check' }, math('Q = R(θ, ', ['v'], ')'), h('span', { style: muted }, '(6.64)'), matchMark.el),
       ),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, 'round trip: max |', math(['v'], '′ − ', ['v']), '| =', backErr.el),
+        h('span', { class: 'check' }, 'round trip: max |', math(['v'], '′ − ', ['v']), '| =', backErr.el, backMark.el),
       ),
       h('div', { class: 'row', style: 'border-top: 1px dashed var(--border); padding-top: 0.3em' },
         h('span', { class: 'check', style: muted }, 'printed (6.51):', math('(I + Q)(I − Q)⁻¹')),

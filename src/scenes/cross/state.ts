@@ -1,8 +1,9 @@
 // State schema of the `cross` figure (Fig 6.6, (6.15)–(6.26)): a, b, and whether to show b × a. No three.
+// Components up to 6: the chapter's try-links use b = (3, 0, 4) and the parallel b = (2, 4, 4) (length 6).
 import { boolean, defineSchema, vec3 } from '../../embed/schema.ts';
 
 export const schema = defineSchema('cross', 'The cross product', {
-  a: vec3([1, 0, 0], { maxAbs: 4, label: 'vector a' }),
-  b: vec3([0.5, 1, 0], { maxAbs: 4, label: 'vector b' }),
+  a: vec3([0.8, 0, 1], { maxAbs: 6, label: 'vector a' }),
+  b: vec3([1.1, 0.3, -0.4], { maxAbs: 6, label: 'vector b' }),
   swap: boolean(false, 'show b × a'),
 }, { aspect: '4 / 3', reserve: '13em', reserveNarrow: '21em' });

@@ -116,6 +116,9 @@ export default defineFigure<State, Derived>({
     const mB = col('b', 'b', m(['b', 'key-b'], ' ='));
     const mC = col('a sub b, the component of a along b', 'ab', m(['a', 'key-c'], h('sub', { class: 'key-c' }, 'b'), ' ='));
     const mP = col('a minus a sub b', 'perp', m(['a'], ' − ', ['a'], h('sub', {}, 'b'), ' ='));
+    // The column heads print the hover key; show the vectors' names instead.
+    mC.el.querySelector('.matrix-heads b')?.replaceChildren('a', h('sub', {}, 'b'));
+    mP.el.querySelector('.matrix-heads b')?.replaceChildren('a − a', h('sub', {}, 'b'));
 
     const ab1 = num(0), bb1 = num(0), ratio = num(0);
     const box14 = box('(6.14) the component of a along b',
@@ -123,7 +126,7 @@ export default defineFigure<State, Derived>({
     box14.classList.add('vx-wide');
     const ab2 = num(0), bl = num(0), signed = num(0), al = num(0), th = num(0), viaCos = num(0);
     const agree = mark();
-    const boxLen = box('signed length of the shadow',
+    const boxLen = box('(6.12) the signed length of the shadow',
       h('span', {}, t(m(['a'], ' · ', ['b'], ' / ‖', ['b'], '‖ = '), ab2.el, ' / ', bl.el), ' ', t(m(' = '), h('span', { class: 'vx-big' }, signed.el))),
       h('span', {}, t(m('‖', ['a'], '‖ cos θ = '), al.el, ' × cos ', th.el), ' ', t(m(' = '), viaCos.el, ' ', agree.el)));
     boxLen.classList.add('vx-wide');
@@ -251,7 +254,7 @@ export default defineFigure<State, Derived>({
       camera: stage.camera,
       update(s, d) {
         last = { s, d };
-        stage.fit(Math.max(d.aLen, d.bLen));
+        stage.fit([s.a, s.b, d.comp]);
         draw(s, d);
       },
       dispose() {

@@ -339,7 +339,7 @@ export default defineFigure<State, Derived>({
       camera: stage.camera,
       update(s, d) {
         last = { s, d };
-        stage.fit(Math.max(d.aLen, d.bLen));
+        stage.fit([s.a, s.b]);
         draw(s, d);
       },
       dispose() {

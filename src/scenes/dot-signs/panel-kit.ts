@@ -19,7 +19,7 @@ const CSS = `
 .vx-wrap { display: inline; white-space: normal; }
 .vx-sign .vx-why { font-weight: 400; color: var(--fg); }
 .vx-ok { color: var(--ok); } .vx-warn { color: var(--warn); } .vx-accent { color: var(--accent); } .vx-muted { color: var(--muted); }
-.key-a { color: var(--a); } .key-b { color: var(--b); } .key-c { color: var(--c); } .key-ab { color: var(--c); }
+.key-a { color: var(--a); } .key-b { color: var(--b); } .key-c { color: var(--c); } .key-ab { color: var(--c); } .key-p { color: var(--v); }
 .vx-group { display: inline-flex; flex-wrap: wrap; gap: 0.3em; align-items: center; }
 .vx-group > .vx-muted { font-size: 0.85em; margin-right: 0.1em; }
 .vx-hint { color: var(--muted); font-size: 0.85em; }

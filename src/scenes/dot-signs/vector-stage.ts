@@ -1,7 +1,8 @@
 // A stage shared by the three vector figures (dot-signs, dot-shadow, cross). Their try-links use vectors of length 3,
 // 5 and 10, far beyond the unit sphere the framework's camera frames, and the handles sit at the vectors' true tips,
-// so the world cannot be shrunk. Instead the CAMERA backs away: it rides a rig scaled by s about the look-at point, so
-// everything up to ~1.25 s long fits, and arrows, knobs and markers are thickened by s to look the same at any zoom.
+// so the world cannot be shrunk. Instead the CAMERA backs away: it rides a rig scaled by s about the look-at point, s
+// just large enough that every tip projects inside the frame, and arrows, knobs and markers are thickened by s so
+// they look the same at any zoom.
 // The zoom never changes during a drag (the point under the pointer would run away); it eases to fit on release.
 // Built from selective three imports; every placement matrix comes from src/math.
 import {
@@ -31,8 +32,11 @@ const RUNTIME_AZIMUTH = 35;
 export const VIEW_AZIMUTH = -30;
 /** A unit vector from the origin toward the starting camera (azimuth VIEW_AZIMUTH, elevation 20°). */
 export const TOWARD_VIEWER: Vec3 = [Math.cos(20 * DEG) * Math.sin(VIEW_AZIMUTH * DEG), Math.sin(20 * DEG), Math.cos(20 * DEG) * Math.cos(VIEW_AZIMUTH * DEG)];
-/** At s = 1 a vector this long fits the default view with room for its label. */
-const FIT = 1.25;
+/** The frame a tip must stay inside (NDC; the rest is room for its label), and the zoom range. */
+const MX = 0.86;
+const MY = 0.82;
+const MIN_S = 0.6;
+const MAX_S = 200;
 
 const reducedMotion = () => typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 
@@ -201,7 +205,7 @@ export class VectorStage {
   private raf = 0;
   private dragging = false;
   private first = true;
-  private lastExtent = 1;
+  private lastPoints: readonly Vec3[] = [];
   private readonly overlay: HTMLElement;
 
   constructor(kit: Kit, requestRender: () => void, knobCount: number) {
@@ -232,13 +236,16 @@ export class VectorStage {
     this.apply(1);
   }
 
-  /** Asks the view to fit vectors up to `extent` long (instantly at first; eased later; never during a drag). */
-  fit(extent: number): void {
-    this.lastExtent = extent;
+  /**
+   * Asks the view to show these points (the vectors' tips): instantly at first, eased later, never during a drag.
+   * The scale is the smallest that projects every point inside the frame from the current viewing direction.
+   */
+  fit(points: readonly Vec3[]): void {
+    this.lastPoints = points;
     if (this.dragging) return;
-    const want = Math.max(1, extent / FIT);
+    const want = Math.min(MAX_S, Math.max(MIN_S, this.needed(points)));
     // Grow whenever something would not fit; shrink only when the picture has become small (no zoom churn).
-    const next = want > this.target * 1.0001 || want < this.target * 0.7 ? want : this.target;
+    const next = want > this.target * 1.0001 || want < this.target * 0.8 ? want : this.target;
     if (this.first || reducedMotion()) {
       this.first = false;
       this.stopAnim();
@@ -251,6 +258,31 @@ export class VectorStage {
     this.target = next;
     this.t0 = performance.now();
     if (!this.raf) this.raf = requestAnimationFrame(this.step);
+  }
+
+  /**
+   * The smallest s that keeps each point inside the frame. With the camera s·D from the look-at point c, a point at
+   * c + d has camera depth s·D − d·back, so |d·right| f / aspect ≤ MX (s D − d·back) gives s ≥ (|d·right| f / (aspect MX)
+   * + d·back) / D, and likewise for up (f = 1 / tan(fov/2)). View framing only: no figure number depends on it.
+   */
+  private needed(points: readonly Vec3[]): number {
+    const cam = this.camera;
+    cam.updateMatrixWorld();
+    const e = cam.matrixWorld.elements; // column-major: right, up, back are columns 0, 1, 2 (each scaled by s)
+    const n0 = Math.hypot(e[0], e[1], e[2]), n1 = Math.hypot(e[4], e[5], e[6]), n2 = Math.hypot(e[8], e[9], e[10]);
+    const D = Math.hypot(cam.position.x, cam.position.y - TARGET_Y, cam.position.z);
+    if (!(n0 > 0 && n1 > 0 && n2 > 0 && D > 0)) return 1;
+    const f = 1 / Math.tan((cam.fov * DEG) / 2);
+    const fx = f / (cam.aspect * MX), fy = f / MY;
+    let need = 0;
+    for (const p of points) {
+      const dx = p[0], dy = p[1] - TARGET_Y, dz = p[2];
+      const qx = (dx * e[0] + dy * e[1] + dz * e[2]) / n0;
+      const qy = (dx * e[4] + dy * e[5] + dz * e[6]) / n1;
+      const qz = (dx * e[8] + dy * e[9] + dz * e[10]) / n2;
+      need = Math.max(need, (Math.abs(qx) * fx + qz) / D, (Math.abs(qy) * fy + qz) / D);
+    }
+    return need;
   }
 
   /** Axes, grid and the drop lines from the given tips to the xz-plane, plus the knobs at the handle tips. */
@@ -324,7 +356,7 @@ export class VectorStage {
   private readonly onUp = (): void => {
     if (!this.dragging) return;
     this.dragging = false;
-    this.fit(this.lastExtent);
+    this.fit(this.lastPoints);
   };
 }
 

@@ -92,11 +92,11 @@ export default defineFigure<State, Derived>({
     const mYxv = col('y cross v', 'yxv', math(['y'], ' × ', ['v'], ' ='));
     const mT = col('t', 't', math(['t'], ' ='));
     const mU = col('u', 'u', math(['u'], ' = ', ['v'], ' × ', ['t'], ' ='));
-    const len = liveText('cell');
+    const len = liveText('cell', '3.4em');
     const special = liveText('badge');
-    const tu = liveText('cell');
-    const uv = liveText('cell');
-    const vt = liveText('cell');
+    const tu = liveText('cell', '3.4em');
+    const uv = liveText('cell', '3.4em');
+    const vt = liveText('cell', '3.4em');
     const handed = liveText('yes');
     const stepText = liveText('');
     ctx.panel.append(

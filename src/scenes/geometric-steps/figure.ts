@@ -105,9 +105,9 @@ export default defineFigure<State, Derived>({
     const product = new MatrixView({ label: 'the product so far', rows: 4, cols: 4, caption: '' });
     const productCaption = liveText('matrix-caption');
     product.el.prepend(productCaption.el);
-    const dText = liveText('cell');
-    const phiX = liveText('cell');
-    const phiY = liveText('cell');
+    const dText = liveText('cell', '3.2em');
+    const phiX = liveText('cell', '3.8em');
+    const phiY = liveText('cell', '3.8em');
     const note = liveText('badge');
     const words = liveText('');
     ctx.panel.append(

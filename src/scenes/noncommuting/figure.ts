@@ -43,11 +43,12 @@ const X4 = [1, 0, 0, 1] as const;
 // The two copies sit left and right as seen from the default camera (azimuth 35°), a little below the centre.
 const AZ = 35 * DEG;
 const RIGHT: Vec3 = [Math.cos(AZ), 0, -Math.sin(AZ)];
-const OFFSET = 1.2;
+const OFFSET = 1.12;
 const SIZE = 0.66; // each copy's scale
+const SHIFT = -0.1; // the x-axes reach further right than the z-axes reach left: centre the pair by eye
 const CENTRES: readonly Vec3[] = [
-  [-OFFSET * RIGHT[0], -0.25, -OFFSET * RIGHT[2]],
-  [OFFSET * RIGHT[0], -0.25, OFFSET * RIGHT[2]],
+  [(SHIFT - OFFSET) * RIGHT[0], -0.25, (SHIFT - OFFSET) * RIGHT[2]],
+  [(SHIFT + OFFSET) * RIGHT[0], -0.25, (SHIFT + OFFSET) * RIGHT[2]],
 ];
 const AXIS_LEN = 1.3;
 const F_AT: Vec3 = [0.1, 0.1, 0];
@@ -77,6 +78,16 @@ function side(first: (a: number) => Mat4, a1: number, second: (a: number) => Mat
   }
   const e = transform(product, X4);
   return { product, end: [e[0], e[1], e[2]], route };
+}
+
+/** " = −z" when v is ± a coordinate axis (within 1e-9), else "". */
+function axisWord(v: Vec3): string {
+  const names = ['x', 'y', 'z'];
+  for (let i = 0; i < 3; i++) {
+    const rest = [0, 1, 2].filter((j) => j !== i).every((j) => Math.abs(v[j]) < 1e-9);
+    if (rest && Math.abs(Math.abs(v[i]) - 1) < 1e-9) return ` = ${v[i] > 0 ? '+' : '−'}${names[i]}`;
+  }
+  return '';
 }
 
 function math(...parts: (string | [string])[]): HTMLElement {
@@ -180,14 +191,16 @@ export default defineFigure<State, Derived>({
     sumDiff.el.style.minWidth = '4.5em';
     const sumMark = liveText('yes');
     const sumCheck = h('span', { class: 'check' }, 'max |left − ', math('R(θ + φ, ', ['z'], ')'), '| =', sumDiff.el, sumMark.el);
-    const ends = liveText('');
+    // Where the tip of x ends on each side (y-x: two lines; z-z: the sum check, then one line).
+    const endLeft = liveText('');
+    const endRight = liveText('');
     ctx.panel.append(
       h('div', { class: 'row' }, mL.el, mR.el),
       h('div', { class: 'row' }, mDiff.el, mSum.el,
         h('div', {},
           h('div', { class: 'row' }, h('span', { class: 'check' }, 'max |left − right| =', maxDiff.el), verdict.el),
-          h('div', { class: 'row' }, sumCheck),
-          h('div', { class: 'row' }, ends.el),
+          h('div', { class: 'row' }, sumCheck, endLeft.el),
+          h('div', { class: 'row' }, endRight.el),
         ),
       ),
     );
@@ -219,7 +232,11 @@ export default defineFigure<State, Derived>({
         const sumOk = d.sumDiff < 1e-12;
         sumMark.set(sumOk ? '✓' : '✗');
         sumMark.el.className = sumOk ? 'yes' : 'no';
-        ends.set(`x lands at ${fmtVec(d.left.end)} on the left, ${fmtVec(d.right.end)} on the right`);
+        endLeft.el.style.display = yx ? '' : 'none';
+        if (yx) {
+          endLeft.set(`left: x lands at ${fmtVec(d.left.end)}${axisWord(d.left.end)}`);
+          endRight.set(`right: x lands at ${fmtVec(d.right.end)}${axisWord(d.right.end)}`);
+        } else endRight.set(`both: x lands at ${fmtVec(d.left.end)}`);
       },
     };
   },
@@ -270,7 +287,7 @@ export default defineFigure<State, Derived>({
     });
     const sign = kit.label('≠', 'warn');
     Object.assign(sign.el.style, { fontSize: 'clamp(22px, 6cqi, 36px)', fontStyle: 'normal', fontFamily: 'Georgia, serif', background: 'transparent' });
-    sign.world.set(0, -0.05, 0);
+    sign.world.set(SHIFT * RIGHT[0], -0.05, SHIFT * RIGHT[2]);
     const flat = new Float64Array(2 * ROUTE_POINTS * 3);
     let lastPair = '';
     let lastSign = '';
