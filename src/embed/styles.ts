@@ -80,11 +80,12 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .matrix .num { display: block; width: var(--cell-w, 3.3em); height: 1.3em; padding: 0 0.25em; text-align: end; white-space: nowrap;
   contain: strict; overflow: hidden; }
 .fixed { display: inline-block; height: 1.35em; line-height: 1.35; white-space: nowrap; contain: strict; overflow: hidden; vertical-align: bottom; }
-.matrix td.lit, .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 45%, transparent); }
+.matrix td.lit, .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 40%, transparent); }
+.fig[data-theme="dark"] .matrix td.lit, .fig[data-theme="dark"] .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 20%, transparent); } /* AA for text on it */
 .matrix-heads { display: flex; padding: 0 5px; font-size: 0.82em; }
 .matrix-heads .head { width: var(--cell-w, 3.3em); text-align: end; padding: 0 0.25em; font: italic 700 1em/1.2 Georgia, serif; }
 .matrix-heads b { font-style: normal; }
-.matrix-wrap.dim { opacity: 0.4; }
+.matrix-wrap.dim { color: var(--muted); } /* not opacity: faded numbers fell below AA contrast */
 .matrix-wrap.current .bracket::before, .matrix-wrap.current .bracket::after { border-color: var(--accent); border-width: 2.5px; }
 .matrix-wrap.current .matrix-caption { color: var(--accent); font-weight: 700; }
 .label sub { font-size: 0.7em; }

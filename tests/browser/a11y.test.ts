@@ -50,23 +50,20 @@ async function axe(page: Page, extra: Record<string, unknown> = {}): Promise<Axe
   );
 }
 
-/** One line per violation and one per node (its target, shadow hosts joined by ›, and what to fix). */
-function describeViolations(vs: AxeViolation[]): string {
-  return vs
-    .map((v) => {
-      const nodes = v.nodes.slice(0, 12).map((n) => {
-        const target = n.target.map((t) => (Array.isArray(t) ? t.join(' › ') : String(t))).join(' ');
-        return `    ${target}\n      ${(n.failureSummary ?? '').replace(/\s+/g, ' ').slice(0, 300)}\n      ${n.html}`;
-      });
-      return `${v.id} (${v.impact}): ${v.help} — ${v.nodes.length} node(s)\n${nodes.join('\n')}${v.nodes.length > 12 ? '\n    …' : ''}`;
-    })
-    .join('\n');
+/** One line per node: the rule, its impact, the node's target (shadow hosts joined by ›) and what to fix. */
+function violationLines(vs: AxeViolation[]): string[] {
+  return vs.flatMap((v) =>
+    v.nodes.slice(0, 15).map((n) => {
+      const target = n.target.map((t) => (Array.isArray(t) ? t.join(' › ') : String(t))).join(' ');
+      return `${v.id} (${v.impact}) ${target} — ${(n.failureSummary ?? v.help).replace(/\s+/g, ' ').slice(0, 260)}`;
+    }).concat(v.nodes.length > 15 ? [`${v.id}: … ${v.nodes.length - 15} more node(s)`] : []),
+  );
 }
 
 async function expectNoViolations(page: Page, what: string, extra: Record<string, unknown> = {}): Promise<void> {
-  const vs = await axe(page, extra);
-  if (vs.length) console.log(`[a11y] ${what}: ${vs.length} violation(s)\n${describeViolations(vs)}`);
-  expect(vs.map((v) => `${v.id}: ${v.nodes.length} node(s)`), `${what}\n${describeViolations(vs)}`).toEqual([]);
+  const lines = violationLines(await axe(page, extra));
+  if (lines.length) console.log(`[a11y] ${what}: violations\n  ${lines.join('\n  ')}`);
+  expect(lines, what).toEqual([]);
 }
 
 /** Brings every figure near the viewport in turn and waits until it settles (live, or its still when not built). */
@@ -219,46 +216,40 @@ interface Reach { controls: number; problems: string[] }
  * roots): once focused (the browser scrolls it into view) its box is inside the viewport horizontally, and the point
  * at its centre hits it (nothing — the top bar, the canvas, a neighbour — covers it).
  */
-async function controlsReachable(page: Page): Promise<Reach> {
-  return page.evaluate(async () => {
+async function controlsReachable(page: Page, within = ''): Promise<Reach> {
+  return page.evaluate((scope) => {
     const SEL = 'a[href], button, input, select, textarea, summary, [tabindex]:not([tabindex="-1"])';
     const all: HTMLElement[] = [];
     const collect = (root: Document | ShadowRoot) => {
       for (const el of root.querySelectorAll<HTMLElement>(SEL)) all.push(el);
       for (const host of root.querySelectorAll('*')) if (host.shadowRoot) collect(host.shadowRoot);
     };
-    collect(document);
+    collect(scope ? (document.querySelector(scope)!.getRootNode() as Document) : document);
+    const inScope = (el: HTMLElement) => !scope || !!document.querySelector(scope)?.contains(el);
     const problems: string[] = [];
     let controls = 0;
     const vw = document.documentElement.clientWidth;
     const name = (el: HTMLElement) => `${el.tagName.toLowerCase()}${el.className && typeof el.className === 'string' ? `.${el.className.split(' ')[0]}` : ''}${el.getAttribute('aria-label') ? `[${el.getAttribute('aria-label')!.slice(0, 30)}]` : ''} “${(el.textContent ?? '').trim().slice(0, 30)}”`;
     for (const el of all) {
-      const style = getComputedStyle(el);
-      if (el.closest('details:not([open]) > :not(summary)')) continue; // inside a closed menu: reached by opening it
-      if (el.getClientRects().length === 0 || style.visibility === 'hidden' || (el as HTMLInputElement).disabled) continue;
-      if (el.matches('.skip-link, .visually-hidden, .sr-only') || el.closest('.sr-only, .visually-hidden')) continue; // shown on focus only
+      if (!inScope(el)) continue;
+      if (el.closest('details:not([open]) > :not(summary)')) continue; // inside a closed menu: checked with it open
+      if (el.getClientRects().length === 0 || getComputedStyle(el).visibility === 'hidden' || (el as HTMLInputElement).disabled) continue;
       controls++;
-      el.focus();
+      el.focus({ preventScroll: true });
       el.scrollIntoView({ block: 'center', inline: 'nearest' });
-      await new Promise((r) => requestAnimationFrame(() => r(null)));
       const r = el.getBoundingClientRect();
       if (r.width < 1 || r.height < 1) {
         problems.push(`${name(el)}: zero size`);
         continue;
       }
       if (r.left < -1 || r.right > vw + 1) {
-        // A control in a sideways-scrolling box (an equation, a matrix panel) is fine when the box scrolls to it.
-        let box = el.parentElement;
-        while (box && !(getComputedStyle(box).overflowX === 'auto' || getComputedStyle(box).overflowX === 'scroll')) box = box.parentElement ?? ((box.getRootNode() as ShadowRoot).host as HTMLElement | null) ?? null;
-        if (!box) {
-          problems.push(`${name(el)}: off screen sideways (${Math.round(r.left)}…${Math.round(r.right)} of ${vw})`);
-          continue;
-        }
+        problems.push(`${name(el)}: off screen sideways (${Math.round(r.left)}…${Math.round(r.right)} of ${vw}) even when scrolled to`);
+        continue;
       }
-      const cx = Math.min(Math.max(r.left + r.width / 2, 0), vw - 1);
+      const cx = r.left + r.width / 2;
       const cy = r.top + r.height / 2;
       if (cy < 0 || cy > innerHeight) {
-        problems.push(`${name(el)}: its centre is off screen after scrolling (${Math.round(cy)})`);
+        problems.push(`${name(el)}: its centre is off screen after scrolling to it (${Math.round(cy)} of ${innerHeight})`);
         continue;
       }
       let hit = document.elementFromPoint(cx, cy) as Element | null;
@@ -267,12 +258,12 @@ async function controlsReachable(page: Page): Promise<Reach> {
         if (!inner || inner === hit) break;
         hit = inner;
       }
-      const hitsIt = !!hit && (hit === el || el.contains(hit) || (hit as HTMLElement).closest?.('label')?.contains(el));
+      const hitsIt = !!hit && (hit === el || el.contains(hit) || !!(hit as HTMLElement).closest?.('label')?.contains(el));
       if (!hitsIt) problems.push(`${name(el)}: covered at its centre by ${hit ? name(hit as HTMLElement) : 'nothing'}`);
     }
     (document.activeElement as HTMLElement | null)?.blur();
     return { controls, problems };
-  });
+  }, within);
 }
 
 async function sidewaysOverflow(page: Page): Promise<{ scrollWidth: number; clientWidth: number; widest: string[] }> {
@@ -311,12 +302,18 @@ describe('reflow: 320 px and 200 % zoom', () => {
       await mountEveryFigure(w.page);
       const over = await sidewaysOverflow(w.page);
       expect(over.scrollWidth, `sideways scroll: ${over.widest.join(', ')}`).toBeLessThanOrEqual(over.clientWidth);
-      // The contents menu is a <details> at these widths: open it so its links are checked too.
-      await w.page.evaluate(() => document.querySelector<HTMLDetailsElement>('details.toc-menu')?.setAttribute('open', ''));
       const reach = await controlsReachable(w.page);
-      console.log(`[a11y] chapter ${view.what}: ${reach.controls} controls checked`);
+      // The contents menu (a <details> in the top bar at these widths): open, its links are checked too.
+      const menu = await w.page.evaluate(() => {
+        const d = document.querySelector<HTMLDetailsElement>('details.toc-menu');
+        if (!d || getComputedStyle(d).display === 'none') return false;
+        d.open = true;
+        return true;
+      });
+      const inMenu = menu ? await controlsReachable(w.page, 'details.toc-menu') : { controls: 0, problems: [] };
+      console.log(`[a11y] chapter ${view.what}: ${reach.controls} controls checked, ${inMenu.controls} in the contents menu`);
       expect(reach.controls).toBeGreaterThan(50);
-      expect(reach.problems).toEqual([]);
+      expect([...reach.problems, ...inMenu.problems]).toEqual([]);
       expect(w.problems).toEqual([]);
       await w.close();
     }, 300_000);
@@ -327,11 +324,7 @@ describe('reflow: 320 px and 200 % zoom', () => {
       await w.page.waitForTimeout(300);
       const over = await sidewaysOverflow(w.page);
       expect(over.scrollWidth, `sideways scroll: ${over.widest.join(', ')}`).toBeLessThanOrEqual(over.clientWidth);
-      const reach = await controlsReachable(w.page);
-      expect(reach.controls).toBeGreaterThanOrEqual(5); // 3-D view, axis handle, θ slider, Play, a step
-      expect(reach.problems).toEqual([]);
-      // And from the keyboard: Tab walks every stop without leaving the screen sideways.
-      await w.page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+      // From the keyboard (a fresh page): Tab walks every stop without leaving the screen sideways.
       const stops: string[] = [];
       for (let i = 0; i < 12; i++) {
         await w.page.keyboard.press('Tab');
@@ -349,6 +342,9 @@ describe('reflow: 320 px and 200 % zoom', () => {
       }
       expect(stops).toContain('div[handle=axis]');
       expect(stops).toContain('input');
+      const reach = await controlsReachable(w.page);
+      expect(reach.controls).toBeGreaterThanOrEqual(5); // 3-D view, axis handle, θ slider, Play, a step
+      expect(reach.problems).toEqual([]);
       await expectNoViolations(w.page, `embed at ${view.what}`);
       expect(w.problems).toEqual([]);
       await w.close();

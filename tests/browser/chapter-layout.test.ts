@@ -123,7 +123,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await page.waitForTimeout(500);
     const shifts = await page.evaluate(() => (window as unknown as { __shifts: Array<{ value: number; sources: string[]; t: number }> }).__shifts);
     const cls = shifts.reduce((s, e) => s + e.value, 0);
-    console.log(`[layout] ${width}px: CLS ${cls.toFixed(4)} over ${shifts.length} shift(s)`, shifts.slice(0, 5));
+    console.log(`[layout] ${width}px: CLS ${cls.toFixed(4)} over ${shifts.length} shift(s) ${JSON.stringify(shifts.slice(0, 6))}`);
     expect(Number(cls.toFixed(2))).toBe(0);
     expect(errors).toEqual([]);
     await context.close();

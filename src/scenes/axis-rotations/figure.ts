@@ -133,7 +133,7 @@ export default defineFigure<State, Derived>({
       NAMES.map((n) => ({ value: n, text: math('probe ', [n]) })),
       (v) => ctx.setState({ probe: v }),
     );
-    const verify = h('span', { class: 'row', role: 'group', 'aria-label': 'You can verify' }, h('span', {}, 'You can verify:'));
+    const verify = h('span', { class: 'row', role: 'group', 'aria-label': 'You can verify' }, h('span', {}, 'Verify:'));
     const demo = (a: AxisName, p: AxisName, text: Node, title: string) => {
       const b = h('button', { type: 'button', title }, text);
       b.addEventListener('click', () => ctx.setState({ about: a, angle: Math.PI / 2, probe: p }));
@@ -175,7 +175,7 @@ export default defineFigure<State, Derived>({
         h('span', { class: 'check' }, rule.el, ruleMark.el),
       ),
       h('div', { class: 'row', style: 'color: var(--muted)' },
-        h('span', {}, 'Read ', math('R'), ' by its columns: column 1 is where ', h('b', {}, 'x'), ' lands, column 2 ', h('b', {}, 'y'), ', column 3 ', h('b', {}, 'z'), '.')),
+        h('span', {}, 'Read ', math('R'), ' by its columns: column ', math('k'), ' is where axis ', math('k'), ' lands.')),
     );
     let markedCol = -1;
     return {

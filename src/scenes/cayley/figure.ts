@@ -199,7 +199,7 @@ export default defineFigure<State, Derived>({
     const mX = new MatrixView({ label: 'X sub v, 3 by 3', rows: 3, cols: 3, caption: math(Xv(), ' ='), cellWidth: 3.9 });
     const mQ = new MatrixView({ label: 'Q, 3 by 3', rows: 3, cols: 3, caption: math('Q = (I + ', Xv(), ')(I − ', Xv(), ')⁻¹ =') });
     const mV = new MatrixView({ label: 'v', rows: 3, cols: 1, caption: math(['v'], ' ='), cellWidth: 3.9 });
-    const mBack = new MatrixView({ label: 'v recovered from Q', rows: 3, cols: 1, caption: math('(Q − I)(Q + I)⁻¹ → '), cellWidth: 3.9 });
+    const mBack = new MatrixView({ label: 'v recovered from Q', rows: 3, cols: 1, caption: math('(Q − I)(Q + I)⁻¹ → ', ['v'], '′ ='), cellWidth: 3.9 });
     const normText = liveText('cell');
     const theta = liveText('cell');
     const thetaAc = liveText('cell');
@@ -214,15 +214,16 @@ export default defineFigure<State, Derived>({
     const detBook = liveText('cell');
     const detFixed = liveText('cell');
     const detFixedMark = liveText('yes');
-    for (const t of [normText, theta, thetaAc, detIX]) t.el.style.minWidth = '4.2em';
-    backErr.el.style.minWidth = '6.5em';
+    for (const t of [theta, thetaAc]) t.el.style.minWidth = '4.2em';
     const mark = (t: { el: HTMLElement; set(x: string): void }, ok: boolean) => {
       t.set(ok ? '✓' : '✗');
       t.el.className = ok ? 'yes' : 'no';
     };
     const muted = 'color: var(--muted)';
+    // Captions above the matrices, so 𝕏_v, Q, v and the round trip share one row at ~560 px.
+    for (const m of [mX, mQ, mV, mBack]) Object.assign(m.el.style, { flexDirection: 'column', alignItems: 'flex-start', gap: '0.1em' });
     ctx.panel.append(
-      h('div', { class: 'row' }, mX.el, mQ.el, mV.el, mBack.el),
+      h('div', { class: 'row', style: 'align-items: flex-end' }, mX.el, mQ.el, mV.el, mBack.el),
       h('div', { class: 'row' },
         h('span', { class: 'check' }, math('‖', ['v'], '‖ ='), normText.el),
         h('span', { class: 'check' }, math('θ = 2 atan‖', ['v'], '‖ ='), theta.el),

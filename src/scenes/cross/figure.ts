@@ -69,7 +69,7 @@ const DEG = 180 / Math.PI;
 const MAX = 6;
 const ARC_N = 32;
 const tol = (scale: number) => 1e-12 * Math.max(1, scale);
-const name = (swap: boolean) => (swap ? ['b', 'a'] : ['a', 'b']) as const;
+const name = (swap: boolean): readonly [string, string] => (swap ? ['b', 'a'] : ['a', 'b']);
 
 export default defineFigure<State, Derived>({
   schema,
@@ -268,8 +268,8 @@ export default defineFigure<State, Derived>({
     const ghost = kit.arrow({ color: 'v', radius: 0.016, faint: true });
     const area = new Fill(kit, 2, 'v', 0.2);
     const edges = new Segments(kit, 60, 'v', 0.8);
-    const curl = new Segments(kit, ARC_N, 'fg', 0.85);
-    const curlHead = kit.arrow({ color: 'fg', radius: 0.008 });
+    const curl = new Fill(kit, 2 * ARC_N, 'fg', 0.55);
+    const curlHead = kit.arrow({ color: 'fg', radius: 0.014 });
     const pLabel = new LiveLabel(kit, 'v');
     const ghostLabel = new LiveLabel(kit, 'muted');
     const areaLabel = new LiveLabel(kit, 'v');
@@ -295,38 +295,43 @@ export default defineFigure<State, Derived>({
         area.tri([0, 0, 0], d.corner, s.b);
         edges.dashed(s.a, d.corner, 0.05 * k);
         edges.dashed(s.b, d.corner, 0.05 * k);
-        // The right-hand curl: an arc from the first factor toward the second, just above their plane.
+        // The right-hand curl: a ribbon arc from the first factor toward the second, just above their plane.
         const u = unitize(d.first);
         const pHat = unitize(d.p);
         const w = cross(pHat, u); // in the plane, 90° from u toward the second factor
         const th = d.theta ?? 0;
-        const r = Math.min(0.42 * k, 0.45 * Math.min(d.aLen, d.bLen));
-        const lift = 0.08 * r;
-        const at = (ang: number): Vec3 => {
+        const r = Math.min(0.5 * k, 0.5 * Math.min(d.aLen, d.bLen));
+        const half = 0.035 * k;
+        const lift = 0.06 * r;
+        const at = (ang: number, rr: number): Vec3 => {
           const c = Math.cos(ang), sn = Math.sin(ang);
-          return [r * (c * u[0] + sn * w[0]) + lift * pHat[0], r * (c * u[1] + sn * w[1]) + lift * pHat[1], r * (c * u[2] + sn * w[2]) + lift * pHat[2]];
+          return [rr * (c * u[0] + sn * w[0]) + lift * pHat[0], rr * (c * u[1] + sn * w[1]) + lift * pHat[1], rr * (c * u[2] + sn * w[2]) + lift * pHat[2]];
         };
-        const end = th * 0.8;
-        let prev = at(end * 0.12);
+        const hl = Math.min(0.2 * k, 0.6 * r);
+        const start = th * 0.15;
+        const end = Math.max(start, th * 0.85 - hl / r);
+        let i0 = at(start, r - half), o0 = at(start, r + half);
         for (let i = 1; i < ARC_N; i++) {
-          const q = at(end * (0.12 + (0.88 * i) / (ARC_N - 1)));
-          curl.seg(prev, q);
-          prev = q;
+          const ang = start + ((end - start) * i) / (ARC_N - 1);
+          const i1 = at(ang, r - half), o1 = at(ang, r + half);
+          curl.tri(i0, o0, o1);
+          curl.tri(i0, o1, i1);
+          i0 = i1;
+          o0 = o1;
         }
         // Its arrowhead, along the tangent at the end.
-        const tip = at(end);
+        const tip = at(end, r);
         const tan: Vec3 = [-Math.sin(end) * u[0] + Math.cos(end) * w[0], -Math.sin(end) * u[1] + Math.cos(end) * w[1], -Math.sin(end) * u[2] + Math.cos(end) * w[2]];
-        const hl = Math.min(0.16 * k, 0.5 * r);
         curlHead.setShown(true);
-        placeArrow(kit, curlHead, [tip[0] - tan[0] * hl, tip[1] - tan[1] * hl, tip[2] - tan[2] * hl], scaleVector(tan, hl), k);
+        placeArrow(kit, curlHead, tip, scaleVector(tan, hl), k);
         const c: Vec3 = scaleVector(d.corner, 0.5);
         areaLabel.set(`area ${fmt(d.pLen)}`);
         areaLabel.at(c, true);
         const pu = unitize(d.p);
         pLabel.set(`${f}×${g}`);
-        pLabel.at([d.p[0] + pu[0] * 0.3 * k, d.p[1] + pu[1] * 0.3 * k, d.p[2] + pu[2] * 0.3 * k], true);
+        pLabel.at([d.p[0] + pu[0] * 0.24 * k, d.p[1] + pu[1] * 0.24 * k, d.p[2] + pu[2] * 0.24 * k], true);
         ghostLabel.set(`${g}×${f}`);
-        ghostLabel.at([d.other[0] - pu[0] * 0.3 * k, d.other[1] - pu[1] * 0.3 * k, d.other[2] - pu[2] * 0.3 * k], s.swap);
+        ghostLabel.at([d.other[0] - pu[0] * 0.24 * k, d.other[1] - pu[1] * 0.24 * k, d.other[2] - pu[2] * 0.24 * k], s.swap);
       } else {
         curlHead.setShown(false);
         areaLabel.at([0, 0, 0], false);
@@ -347,7 +352,9 @@ export default defineFigure<State, Derived>({
       camera: stage.camera,
       update(s, d) {
         last = { s, d };
-        stage.fit(s.swap ? [s.a, s.b, d.p, d.other, d.corner] : [s.a, s.b, d.p, d.corner]);
+        // The product's label sits past its tip: keep that in the frame too.
+        const pl = scaleVector(d.p, 1.12);
+        stage.fit(s.swap ? [s.a, s.b, pl, scaleVector(d.other, 1.12), d.corner] : [s.a, s.b, pl, d.corner]);
         draw(s, d);
       },
       dispose() {

@@ -3,7 +3,7 @@
 import { boolean, defineSchema, vec3 } from '../../embed/schema.ts';
 
 export const schema = defineSchema('cross', 'The cross product', {
-  a: vec3([0.8, 0, 1], { maxAbs: 6, label: 'vector a' }),
-  b: vec3([1.1, 0.3, -0.4], { maxAbs: 6, label: 'vector b' }),
+  a: vec3([-0.2, 0.6, -1.2], { maxAbs: 6, label: 'vector a' }),
+  b: vec3([-1.2, 0.4, 0], { maxAbs: 6, label: 'vector b' }),
   swap: boolean(false, 'show b × a'),
 }, { aspect: '4 / 3', reserve: '13em', reserveNarrow: '21em' });

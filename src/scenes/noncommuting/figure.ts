@@ -43,9 +43,9 @@ const X4 = [1, 0, 0, 1] as const;
 // The two copies sit left and right as seen from the default camera (azimuth 35°), a little below the centre.
 const AZ = 35 * DEG;
 const RIGHT: Vec3 = [Math.cos(AZ), 0, -Math.sin(AZ)];
-const OFFSET = 1.12;
-const SIZE = 0.66; // each copy's scale
-const SHIFT = -0.1; // the x-axes reach further right than the z-axes reach left: centre the pair by eye
+const OFFSET = 1.5;
+const SIZE = 0.8; // each copy's scale
+const SHIFT = -0.12; // the x-axes reach further right than the z-axes reach left: centre the pair by eye
 const CENTRES: readonly Vec3[] = [
   [(SHIFT - OFFSET) * RIGHT[0], -0.25, (SHIFT - OFFSET) * RIGHT[2]],
   [(SHIFT + OFFSET) * RIGHT[0], -0.25, (SHIFT + OFFSET) * RIGHT[2]],
@@ -194,15 +194,13 @@ export default defineFigure<State, Derived>({
     // Where the tip of x ends on each side (y-x: two lines; z-z: the sum check, then one line).
     const endLeft = liveText('');
     const endRight = liveText('');
+    // Captions above the matrices, so the two orders and their difference fit in one row at ~560 px.
+    for (const m of [mL, mR, mDiff, mSum]) Object.assign(m.el.style, { flexDirection: 'column', alignItems: 'flex-start', gap: '0.1em' });
     ctx.panel.append(
-      h('div', { class: 'row' }, mL.el, mR.el),
-      h('div', { class: 'row' }, mDiff.el, mSum.el,
-        h('div', {},
-          h('div', { class: 'row' }, h('span', { class: 'check' }, 'max |left − right| =', maxDiff.el), verdict.el),
-          h('div', { class: 'row' }, sumCheck, endLeft.el),
-          h('div', { class: 'row' }, endRight.el),
-        ),
-      ),
+      h('div', { class: 'row', style: 'align-items: flex-end' }, mL.el, mR.el, mDiff.el, mSum.el),
+      h('div', { class: 'row' }, h('span', { class: 'check' }, 'max |left − right| =', maxDiff.el), verdict.el),
+      h('div', { class: 'row' }, sumCheck, endLeft.el),
+      h('div', { class: 'row' }, endRight.el),
     );
 
     return {

@@ -43,7 +43,7 @@ const col4 = (v: ArrayLike<number>) => `[${fmt(v[0])} ${fmt(v[1])} ${fmt(v[2])} 
 export default defineFigure<State, Derived>({
   schema,
   handles: [
-    { id: 'p', field: 'p', kind: 'free', label: 'Point p', radius: 7 },
+    { id: 'p', field: 'p', kind: 'free', label: 'point p', radius: 7 },
     { id: 'v', field: 'v', kind: 'free', label: 'Tip of the vector v', radius: 7 },
   ],
 
@@ -106,36 +106,36 @@ export default defineFigure<State, Derived>({
 @container fig (max-width: 559px) { .pv-slider input { width: 4.9em; } .pv-slider .readout { min-width: 2.9em; } }`);
     ctx.controls.append(
       style,
-      h('span', { class: 'row pv-group' }, h('span', { class: 'm' }, 'T(a, b, c):'), sa.el, sb.el, sc.el),
       h('span', { class: 'row pv-group' },
-        demo('Translate both by (2, 0, −1)', 'p = v = (1, 2, 3): same numbers, different w', { p: [1, 2, 3], v: [1, 2, 3], offset: [2, 0, -1] }),
+        sa.el,
+        sb.el,
+        sc.el,
         demo('No translation', 'T(0, 0, 0) = I: nothing moves', { offset: [0, 0, 0] }),
+        demo('Translate both by (2, 0, −1)', 'p = v = (1, 2, 3): the same numbers, a different w', { p: [1, 2, 3], v: [1, 2, 3], offset: [2, 0, -1] }),
         demo('Reset', 'Back to the starting state', { ...schema.defaults }),
       ),
     );
 
     // T [P V] = [TP TV]: one product, two columns; only the w row tells them apart.
     const hover = (key: string | null) => ctx.highlight(key === 'TP' ? 'P' : key === 'TV' ? 'V' : key);
-    const mT = new MatrixView({ label: 'T of a, b, c, 4 by 4', rows: 4, cols: 4, caption: 'T', colKeys: [null, null, null, 'w'], onHover: hover });
+    const mT = new MatrixView({ label: 'T of a, b, c, 4 by 4', rows: 4, cols: 4, caption: 'T(a, b, c)', colKeys: [null, null, null, 'w'], onHover: hover });
     const mPV = new MatrixView({ label: 'P and V as columns', rows: 4, cols: 2, colKeys: ['P', 'V'], rowKeys: [null, null, null, 'w'], onHover: hover });
-    const mTPV = new MatrixView({ label: 'T P and T V as columns', rows: 4, cols: 2, caption: '=', colKeys: ['TP', 'TV'], rowKeys: [null, null, null, 'w'], onHover: hover });
+    const mTPV = new MatrixView({ label: 'T P and T V as columns', rows: 4, cols: 2, colKeys: ['TP', 'TV'], rowKeys: [null, null, null, 'w'], onHover: hover });
     const pMoves = liveText('cell');
     const vMoves = liveText('cell');
     pMoves.el.style.minWidth = vMoves.el.style.minWidth = '9.8em';
     const tvMark = liveText('yes');
-    const diff = liveText('cell');
-    diff.el.style.minWidth = '9.6em';
     const diffMark = liveText('yes');
     const m = (t: string) => h('span', { class: 'm' }, t);
     ctx.panel.append(
-      h('div', { class: 'row pv-eq' }, mT.el, mPV.el, mTPV.el,
+      h('div', { class: 'row pv-eq' }, mT.el, mPV.el, h('span', { class: 'op' }, '='), mTPV.el,
         h('span', { style: 'color: var(--muted); font-size: 0.9em; max-width: 16em' }, 'T [x y z w]ᵀ = [x + aw, y + bw, z + cw, w]ᵀ: the offset arrives multiplied by w.'),
       ),
       h('div', { class: 'row' }, h('span', { class: 'check' }, m('P'), ' has ', m('w'), ' = 1, moves by', pMoves.el)),
       h('div', { class: 'row' }, h('span', { class: 'check' }, m('V'), ' has ', m('w'), ' = 0, moves by', vMoves.el)),
       h('div', { class: 'row' },
         h('span', { class: 'check' }, m('TV = V'), tvMark.el),
-        h('span', { class: 'check', title: 'the difference of two points is a vector: the w’s cancel' }, m('TP − P ='), diff.el, diffMark.el),
+        h('span', { class: 'check', title: 'the difference of two points is a vector: the w’s cancel, 1 − 1 = 0' }, m('TP − P = [a b c 0]ᵀ'), diffMark.el),
       ),
     );
 
@@ -152,9 +152,8 @@ export default defineFigure<State, Derived>({
         const still = d.vGap === 0;
         tvMark.set(still ? '✓' : '✗');
         tvMark.el.className = still ? 'yes' : 'no';
-        diff.set(`[${fmt(d.pMoved[0])} ${fmt(d.pMoved[1])} ${fmt(d.pMoved[2])} ${fmt(d.diffW, 0)}]ᵀ`);
         const ok = d.diffIsOffset && d.diffW === 0;
-        diffMark.set(ok ? '✓ = [a b c 0]ᵀ' : '✗');
+        diffMark.set(ok ? '✓' : '✗');
         diffMark.el.className = ok ? 'yes' : 'no';
       },
       highlight(key) {
@@ -230,7 +229,10 @@ export default defineFigure<State, Derived>({
         lastS = s;
         lastD = d;
         vec.set([0, 0, 0], s.v);
-        move.set(s.p, d.pMoved);
+        // The trip from P to TP, stopped short of TP's dot so its head shows (display only).
+        const len = Math.hypot(d.pMoved[0], d.pMoved[1], d.pMoved[2]);
+        const k = len > 0.12 ? (len - 0.085) / len : 1;
+        move.set(s.p, [d.pMoved[0] * k, d.pMoved[1] * k, d.pMoved[2] * k]);
         kit.place(before, translation(s.p[0], s.p[1], s.p[2]));
         kit.place(after, translation(d.TP[0], d.TP[1], d.TP[2]));
         pLabel.world.set(s.p[0], s.p[1] - 0.24, s.p[2]);

@@ -1,0 +1,249 @@
+// Keyboard only, on the chapter page: the flagship `arbitrary-axis` figure through a full interaction with
+// page.keyboard and no mouse at all — Tab into the figure, move the axis with the arrow keys (it stays a unit vector),
+// change θ with + and −, the θ slider, Play/Pause and the step chooser, read the live region (it says the axis and the
+// angle in numbers), see the focus at every stop, and Tab out again (no keyboard trap).
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchChromium, openPage, type WatchedPage } from './harness.ts';
+
+const FIG = 'tg-figure[name="arbitrary-axis"]';
+const DEG = Math.PI / 180;
+type V3 = [number, number, number];
+interface Fig extends HTMLElement {
+  state: { axis: V3; angle: number; step: number; playing: boolean };
+  status: string;
+}
+
+let browser: Browser;
+let w: WatchedPage;
+let page: Page;
+
+/** The focused element, through shadow roots, described; and its focus indicator (outline, ring, or ::after ring). */
+const FOCUS_PROBE = () => {
+  let a: Element | null = document.activeElement;
+  while (a?.shadowRoot?.activeElement) a = a.shadowRoot.activeElement;
+  const el = a as HTMLElement | null;
+  if (!el || el === document.body) return null;
+  const fig = el.getRootNode() instanceof ShadowRoot ? ((el.getRootNode() as ShadowRoot).host as HTMLElement) : null;
+  const transparent = (c: string) => /rgba\(\d+, \d+, \d+, 0\)|transparent/.test(c);
+  const cs = getComputedStyle(el);
+  const after = getComputedStyle(el, '::after');
+  const indicator = {
+    outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 1 && !transparent(cs.outlineColor) ? `${cs.outlineStyle} ${cs.outlineWidth} ${cs.outlineColor}` : '',
+    boxShadow: cs.boxShadow !== 'none' ? cs.boxShadow : '',
+    ring: after.content !== 'none' && after.borderTopStyle !== 'none' && parseFloat(after.borderTopWidth) >= 2 && !transparent(after.borderTopColor) ? `::after ${after.borderTopStyle} ${after.borderTopWidth} ${after.borderTopColor}` : '',
+  };
+  return {
+    inFigure: fig?.getAttribute('name') ?? null,
+    tag: el.tagName.toLowerCase(),
+    handle: el.dataset.handle ?? null,
+    role: el.getAttribute('role'),
+    type: el.getAttribute('type'),
+    text: (el.getAttribute('aria-label') ?? el.textContent ?? '').trim().slice(0, 40),
+    focusVisible: el.matches(':focus-visible'),
+    indicator,
+    shown: !!(indicator.outline || indicator.boxShadow || indicator.ring),
+  };
+};
+type Focus = NonNullable<ReturnType<typeof FOCUS_PROBE>>;
+
+async function focused(): Promise<Focus | null> {
+  return page.evaluate(FOCUS_PROBE);
+}
+async function state(): Promise<Fig['state']> {
+  return page.evaluate((s) => ({ ...(document.querySelector(s) as Fig).state }), FIG);
+}
+async function liveText(): Promise<string> {
+  return page.evaluate((s) => document.querySelector(s)!.shadowRoot!.querySelector('[aria-live]')?.textContent ?? '', FIG);
+}
+function expectFocusShown(f: Focus | null, where: string): asserts f is Focus {
+  expect(f, `${where}: something has the focus`).not.toBeNull();
+  expect(f!.focusVisible, `${where}: ${f!.tag} matches :focus-visible`).toBe(true);
+  expect(f!.shown, `${where}: ${f!.tag}${f!.handle ? `[handle=${f!.handle}]` : ''} shows a focus indicator (outline, ring or box-shadow): ${JSON.stringify(f!.indicator)}`).toBe(true);
+}
+/** Numbers in a text, with the typographic minus read as a minus. */
+const numbersIn = (text: string) => [...text.replace(/\u2212/g, '-').matchAll(/-?\d+(?:\.\d+)?/g)].map((m) => Number(m[0]));
+
+function azEl(v: V3): { az: number; el: number } {
+  const n = Math.hypot(...v);
+  return { az: Math.atan2(v[0] / n, v[2] / n), el: Math.asin(v[1] / n) };
+}
+
+beforeAll(async () => {
+  browser = await launchChromium();
+  // A reader following a link to the figure (#fig-arbitrary-axis), as from the contents or a cross-reference:
+  // the fragment sets where sequential focus navigation starts, so the next Tab goes on from the figure.
+  w = await openPage(browser, `${inject('siteUrl')}#fig-arbitrary-axis`, { viewport: { width: 1280, height: 900 }, colorScheme: 'light' });
+  page = w.page;
+  await page.waitForFunction((s) => (document.querySelector(s) as Fig | null)?.status === 'live', FIG, { timeout: 30_000 });
+  await page.evaluate(() => {
+    const seen = ((window as unknown as { __pointer: string[] }).__pointer = [] as string[]);
+    for (const t of ['pointerdown', 'mousedown', 'click', 'pointermove', 'wheel']) addEventListener(t, (e) => (e as MouseEvent).detail !== 0 || t !== 'click' ? seen.push(t) : undefined, true);
+  });
+});
+afterAll(async () => {
+  await w?.close();
+  await browser?.close();
+});
+
+describe('keyboard only: the arbitrary-axis figure on the chapter page', () => {
+  const stops: Focus[] = [];
+
+  it('Tab goes into the figure: first the 3-D view, then the axis handle; each shows its focus', async () => {
+    let f: Focus | null = null;
+    for (let i = 0; i < 8 && f?.inFigure !== 'arbitrary-axis'; i++) {
+      await page.keyboard.press('Tab');
+      f = await focused();
+      if (f && f.inFigure !== 'arbitrary-axis') expectFocusShown(f, `Tab ${i + 1}, before the figure`);
+    }
+    expectFocusShown(f, 'the first stop in the figure');
+    expect(f.inFigure).toBe('arbitrary-axis');
+    expect(f.tag).toBe('div'); // the 3-D view (role=group, tabindex 0)
+    expect(f.role).toBe('group');
+    stops.push(f);
+    await page.keyboard.press('Tab');
+    const h = await focused();
+    expectFocusShown(h, 'the axis handle');
+    expect(h.handle).toBe('axis');
+    expect(h.text).toMatch(/axis/i);
+    // The 3-D view, no longer focused, no longer shows its indicator: it was the focus that did.
+    const viewNow = await page.evaluate((sel) => {
+      const cs = getComputedStyle(document.querySelector(sel)!.shadowRoot!.querySelector('.stage')!);
+      return { outline: cs.outlineStyle === 'none' ? '' : cs.outlineStyle, boxShadow: cs.boxShadow === 'none' ? '' : cs.boxShadow };
+    }, FIG);
+    const was = stops[0]!.indicator;
+    if (was.boxShadow) expect(viewNow.boxShadow).not.toBe(was.boxShadow);
+    else expect(viewNow.outline).toBe('');
+    stops.push(h);
+  });
+
+  it('arrow keys move the axis (5° steps, Shift 1°), and it stays a unit vector', async () => {
+    const s0 = await state();
+    const a0 = azEl(s0.axis);
+    for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowRight');
+    for (let i = 0; i < 2; i++) await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('Shift+ArrowLeft');
+    const s1 = await state();
+    expect(s1.axis).not.toEqual(s0.axis);
+    expect(Math.abs(Math.hypot(...s1.axis) - 1)).toBeLessThan(1e-12);
+    const a1 = azEl(s1.axis);
+    expect(a1.az - a0.az).toBeCloseTo(14 * DEG, 9); // +3 × 5°, −1°
+    expect(a1.el - a0.el).toBeCloseTo(10 * DEG, 9);
+    // Down past the equator and round the pole: still unit, exactly ±y at the pole.
+    for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowDown');
+    const s2 = await state();
+    expect(s2.axis).toEqual([0, -1, 0]);
+    for (let i = 0; i < 9; i++) await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('ArrowLeft');
+    const s3 = await state();
+    expect(Math.abs(Math.hypot(...s3.axis) - 1)).toBeLessThan(1e-12);
+    expect(azEl(s3.axis).el).toBeCloseTo(-45 * DEG, 9);
+    expect((await focused())?.handle).toBe('axis'); // the keys did not move the focus
+  });
+
+  it('+ and − change θ (5° a press), and the live region says the axis and the angle in numbers', async () => {
+    const s0 = await state();
+    await page.keyboard.press('+');
+    await page.keyboard.press('+');
+    await page.keyboard.press('-');
+    const s1 = await state();
+    expect(s1.angle - s0.angle).toBeCloseTo(5 * DEG, 12);
+    expect(s1.axis).toEqual(s0.axis);
+    // The live region (polite, atomic) is written a moment after the keys stop.
+    await page.waitForFunction(
+      ([sel, deg]) => {
+        const t = document.querySelector(sel)!.shadowRoot!.querySelector('[aria-live]')?.textContent ?? '';
+        return t.includes(`${Math.round(deg)}°`);
+      },
+      [FIG, (s1.angle * 180) / Math.PI] as const,
+      { timeout: 5_000 },
+    );
+    const text = await liveText();
+    const attrs = await page.evaluate((s) => {
+      const live = document.querySelector(s)!.shadowRoot!.querySelector('[aria-live]')!;
+      return { live: live.getAttribute('aria-live'), atomic: live.getAttribute('aria-atomic') };
+    }, FIG);
+    expect(attrs.live).toBe('polite');
+    console.log(`[keyboard] live region: “${text}”`);
+    expect(text).toMatch(/axis/i);
+    expect(text).toMatch(/θ|theta|angle/i);
+    const nums = numbersIn(text);
+    const [x, y, z] = s1.axis;
+    const axisAt = nums.findIndex((n, i) => Math.abs(n - x) <= 0.0051 && Math.abs(nums[i + 1]! - y) <= 0.0051 && Math.abs(nums[i + 2]! - z) <= 0.0051);
+    expect(axisAt, `the axis (${s1.axis.map((c) => c.toFixed(2)).join(', ')}) in “${text}”`).toBeGreaterThanOrEqual(0);
+    const deg = (s1.angle * 180) / Math.PI;
+    expect(nums.some((n) => Math.abs(n - deg) <= 0.51), `θ = ${deg.toFixed(1)}° in “${text}”`).toBe(true);
+  });
+
+  it('the θ slider, Play/Pause and the step chooser work from the keyboard, each with its focus shown', async () => {
+    // Tab on from the handle to the slider.
+    let f: Focus | null = null;
+    for (let i = 0; i < 4 && f?.type !== 'range'; i++) {
+      await page.keyboard.press('Tab');
+      f = await focused();
+      expectFocusShown(f, `Tab ${i + 1} after the handle`);
+      expect(f.inFigure).toBe('arbitrary-axis');
+    }
+    expect(f!.type).toBe('range');
+    stops.push(f!);
+    const s0 = await state();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    const s1 = await state();
+    expect((s1.angle - s0.angle) / DEG).toBeCloseTo(2, 6); // the slider's own step: 1°
+    // + / − inside the slider belong to the slider (a range input), not to the figure's angle keys: no double step.
+    await page.keyboard.press('Tab');
+    const play = await focused();
+    expectFocusShown(play, 'Play');
+    expect(play.tag).toBe('button');
+    expect(play.text).toMatch(/play/i);
+    stops.push(play);
+    await page.keyboard.press('Enter');
+    expect((await state()).playing).toBe(true);
+    await page.waitForTimeout(300);
+    await page.keyboard.press('Space');
+    const paused = await state();
+    expect(paused.playing).toBe(false);
+    await page.keyboard.press('Tab');
+    const step = await focused();
+    expectFocusShown(step, 'the step chooser');
+    expect(step.role).toBe('radio');
+    stops.push(step);
+    await page.keyboard.press('ArrowRight');
+    expect((await state()).step).toBe(1);
+    await page.keyboard.press('ArrowRight');
+    expect((await state()).step).toBe(2);
+    const moved = await focused();
+    expect(moved?.role).toBe('radio');
+    expect(moved?.focusVisible).toBe(true);
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowLeft');
+    expect((await state()).step).toBe(0);
+  });
+
+  it('Tab leaves the figure (no keyboard trap), and Shift+Tab comes back in', async () => {
+    let f: Focus | null = null;
+    for (let i = 0; i < 12; i++) {
+      await page.keyboard.press('Tab');
+      f = await focused();
+      if (!f || f.inFigure !== 'arbitrary-axis') break;
+      expectFocusShown(f, `Tab ${i + 1} inside the figure's panel`);
+    }
+    expect(f?.inFigure ?? null, 'focus left the figure').not.toBe('arbitrary-axis');
+    if (f) expectFocusShown(f, 'the first stop after the figure');
+    for (let i = 0; i < 12; i++) {
+      await page.keyboard.press('Shift+Tab');
+      f = await focused();
+      if (f?.inFigure === 'arbitrary-axis') break;
+    }
+    expect(f?.inFigure).toBe('arbitrary-axis');
+    expectFocusShown(f, 'back in the figure');
+  });
+
+  it('used no pointer at all, and logged no console problem', async () => {
+    const pointer = await page.evaluate(() => (window as unknown as { __pointer: string[] }).__pointer);
+    expect(pointer).toEqual([]);
+    expect(w.problems).toEqual([]);
+    expect(stops.length).toBeGreaterThanOrEqual(5);
+  });
+});
