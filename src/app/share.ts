@@ -69,10 +69,10 @@ function announce(text: string): void {
   clearTimeout(statusTimer);
   // Cleared first so the same words ("Copied") are announced again on a second copy.
   statusEl.textContent = '';
-  requestAnimationFrame(() => {
+  statusTimer = window.setTimeout(() => {
     statusEl.textContent = text;
-    statusTimer = window.setTimeout(() => (statusEl.textContent = ''), 4000);
-  });
+    statusTimer = window.setTimeout(() => (statusEl.textContent = ''), 5000);
+  }, 60);
 }
 
 /** navigator.clipboard first; when it is missing or refused, select the text and use the old copy command. */

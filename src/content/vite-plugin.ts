@@ -5,7 +5,7 @@
 // them into warnings for a build of a chapter that is still being written.
 import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { dirname, resolve } from 'node:path';
 import type { Plugin, ResolvedConfig } from 'vite';
 import { renderChapter, renderToc, type Chapter } from './render.ts';
 import { escapeHtml } from './math.ts';
@@ -44,6 +44,18 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
       transform(code, id) {
         if (!/[\\/]katex[\\/]dist[\\/]katex(\.min)?\.css($|\?)/.test(id)) return null;
         return { code: woff2Only(code), map: null };
+      },
+    },
+    {
+      // In dev, a page's `<script src="../app/main.ts">` would resolve above the root (src/pages): serve it via /@fs/.
+      name: 'tg-chapter:dev-paths',
+      apply: 'serve',
+      transformIndexHtml: {
+        order: 'pre',
+        handler(html, ctx) {
+          const dirOfPage = dirname(ctx.filename);
+          return html.replace(/(<script\b[^>]*\bsrc=")(\.\.\/[^"]+)(")/g, (_m, a: string, src: string, b: string) => `${a}/@fs${resolve(dirOfPage, src)}${b}`);
+        },
       },
     },
     {

@@ -67,7 +67,7 @@ applyHash();
 
 // This page always shows a figure at once, so fetch and evaluate three.js and the scene runtime now, alongside the
 // figure's own module, rather than after it (the element imports the same chunk when it mounts the 3-D view).
-if (figure?.built) void import('../scenes/runtime.ts').catch(() => {});
+if ((figure as TgFigure | null)?.built) void import('../scenes/runtime.ts').catch(() => {}); // (set by applyHash)
 
 // Height → parent (our own protocol and Canvas LMS's), whenever the document's size changes. The content's height, not
 // scrollHeight (which is never less than the frame's own height, so a frame could grow but never shrink).

@@ -91,7 +91,7 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .label sub { font-size: 0.7em; }
 .key-t { color: var(--t); } .key-u { color: var(--u); } .key-v { color: var(--v); }
 .key-x { color: var(--x); } .key-y { color: var(--y); } .key-z { color: var(--z); }
-.check { display: inline-flex; gap: 0.35em; align-items: baseline; white-space: nowrap; }
+.check { display: inline-block; white-space: nowrap; }
 .check .yes { color: var(--ok); font-weight: 700; }
 .check .no { color: var(--warn); font-weight: 700; }
 .cell { display: inline-block; text-align: start; font-variant-numeric: tabular-nums; }

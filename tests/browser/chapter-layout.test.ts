@@ -116,7 +116,26 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
   });
 
-  it('keeps cumulative layout shift at 0.00 over a full scroll', async () => {
+  it('keeps cumulative layout shift at 0.00 over a full scroll (the page shell alone, figures left as stills)', async () => {
+    const context = await browser.newContext({ viewport: { width, height: width < 600 ? 720 : 900 } });
+    // Leave <tg-figure> undefined: what remains is this page's own layout, which must not shift at all.
+    await context.addInitScript(() => {
+      const define = customElements.define.bind(customElements);
+      customElements.define = (name: string, ctor: CustomElementConstructor, options?: ElementDefinitionOptions) => (name === 'tg-figure' ? undefined : define(name, ctor, options));
+    });
+    const { page, errors } = await open(width, { context });
+    await page.waitForTimeout(300);
+    await scrollThrough(page, 150);
+    await page.waitForTimeout(500);
+    const shifts = await page.evaluate(() => (window as unknown as { __shifts: Array<{ value: number; sources: string[]; t: number }> }).__shifts);
+    const cls = shifts.reduce((s, e) => s + e.value, 0);
+    console.log(`[layout] ${width}px, shell only: CLS ${cls.toFixed(4)} over ${shifts.length} shift(s) ${JSON.stringify(shifts.slice(0, 6))}`);
+    expect(cls).toBe(0);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('keeps cumulative layout shift at 0.00 over a full scroll (with the live figures)', async () => {
     const { page, context, errors } = await open(width);
     await page.waitForTimeout(300);
     await scrollThrough(page, 150);

@@ -86,6 +86,23 @@ describe('the chapter with JavaScript disabled', () => {
     }
   });
 
+  it('works from a sub-path too (every URL relative)', async () => {
+    const sub = await page.context().newPage();
+    const bad: string[] = [];
+    sub.on('response', (r) => {
+      if (r.status() >= 400 && !/\/stills\//.test(r.url())) bad.push(`${r.status()} ${r.url()}`);
+    });
+    await sub.goto(inject('subPathUrl'), { waitUntil: 'load' });
+    await sub.evaluate(() => document.fonts.ready);
+    const styled = await sub.evaluate(() => ({
+      sheet: getComputedStyle(document.querySelector('.equation')!).display,
+      font: document.fonts.check('20px KaTeX_Main'),
+    }));
+    expect(styled).toEqual({ sheet: 'flex', font: true });
+    expect(bad).toEqual([]);
+    await sub.close();
+  });
+
   it('hides what needs a script (theme toggle, "show all steps"), and loads nothing that fails but the stills', async () => {
     expect(await page.locator('.theme-toggle').isVisible()).toBe(false);
     expect(await page.locator('.step-all').first().isVisible()).toBe(false);

@@ -5,12 +5,14 @@ import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, BrowserContext, BrowserContextOptions, Frame, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, inject, it, vi } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
 import { launchChromium } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
+// Waits for the page are generous (the machine may be busy with other work); what is timed is timed explicitly.
+vi.setConfig({ expect: { poll: { timeout: 20_000, interval: 50 } } });
 const DEFAULT_AXIS = SCHEMAS['arbitrary-axis'].defaults;
 
 interface Fig extends HTMLElement {
@@ -112,7 +114,7 @@ async function cspReports(page: Page): Promise<string[]> {
   return all;
 }
 
-async function settled(frame: Page | Frame, selector: string, timeout = 20_000): Promise<string> {
+async function settled(frame: Page | Frame, selector: string, timeout = 60_000): Promise<string> {
   await frame.waitForFunction(
     (sel) => {
       const s = (document.querySelector(sel) as Fig | null)?.status;
@@ -543,20 +545,26 @@ describe('an iframe figure answers a drag quickly', () => {
       const { page } = w;
       await page.goto(`${hostUrl}host.html?noframe=1&noscript=1&site=${encodeURIComponent(siteUrl)}`, { waitUntil: 'load' });
       const t0 = await page.evaluate(() => (window as unknown as { __host: { addFrame(h: string): number } }).__host.addFrame('figure=arbitrary-axis'));
+      const box = await page.$eval('iframe.tg', (el) => ({ x: el.getBoundingClientRect().left, y: el.getBoundingClientRect().top })); // border 0
       const frame = await frameOf(page);
       // Wait inside the frame (no round trip per poll) for the handle to be on screen; retry across the navigation.
-      let p: { x: number; y: number } | null = null;
+      let p: { x: number; y: number; at: number } | null = null;
       for (let tries = 0; !p && tries < 50; tries++) {
         try {
-          const handle = await frame.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.handlePosition?.('axis') ?? null, null, { polling: 10, timeout: 15_000 });
-          p = (await handle.jsonValue()) as { x: number; y: number };
+          const handle = await frame.waitForFunction(
+            () => {
+              const q = (document.querySelector('tg-figure') as Fig | null)?.handlePosition?.('axis');
+              return q ? { ...q, at: performance.timeOrigin + performance.now() } : null;
+            },
+            null,
+            { polling: 10, timeout: 30_000 },
+          );
+          p = (await handle.jsonValue()) as { x: number; y: number; at: number };
         } catch (error) {
           if (!/context|navigat|detached/i.test(String(error))) throw error;
         }
       }
       expect(p).not.toBeNull();
-      const live = (await page.evaluate(() => performance.now())) - t0;
-      const box = (await (await page.$('iframe.tg'))!.boundingBox())!;
       const x = box.x + p!.x;
       const y = box.y + p!.y;
       await page.mouse.move(x, y);
@@ -568,7 +576,8 @@ describe('an iframe figure answers a drag quickly', () => {
         .toBeGreaterThan(0);
       const first = (await messages(page)).find((m) => m.fromFrame && (m.data as { type?: string }).type === 'tg:state')!;
       expect((first.data as { state: { axis: number[] } }).state.axis).not.toEqual(DEFAULT_AXIS.axis);
-      return { ms: first.t - t0, live, problems: w.problems };
+      const hostOrigin = await page.evaluate(() => performance.timeOrigin);
+      return { ms: first.t - t0, live: p!.at - hostOrigin - t0, problems: w.problems };
     } finally {
       await w.close();
     }

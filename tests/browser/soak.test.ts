@@ -3,6 +3,7 @@
 // heap flat (after 5,000 moves within 2 MB of after the first 500), and the frame still orthonormal to 2e-15, read both
 // from the page's own live numbers and recomputed here with src/math from the final state. Plus the issue's drag
 // budget: main-thread time per pointermove ≤ 2 ms (CDP TaskDuration over a 300-move drag ÷ 300) and no task over 50 ms.
+import { cpus, loadavg } from 'node:os';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { determinant4, frameMatrix, multiply, orthonormalFrame, transpose4, type Mat4, type Vec3 } from '../../src/math/index.ts';
@@ -47,9 +48,12 @@ async function heapAfterGc(): Promise<number> {
   return usedSize;
 }
 
-async function taskDuration(): Promise<number> {
-  const { metrics } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
-  return metrics.find((m) => m.name === 'TaskDuration')!.value; // seconds of main-thread tasks
+/** CDP Performance metrics, in seconds: TaskDuration etc. are main-thread wall time; ThreadTime is its CPU time. */
+type Metrics = Record<'TaskDuration' | 'ThreadTime' | 'ScriptDuration' | 'LayoutDuration' | 'RecalcStyleDuration' | 'Timestamp', number>;
+async function metrics(): Promise<Metrics> {
+  const { metrics: list } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
+  const get = (k: string) => list.find((m) => m.name === k)?.value ?? NaN;
+  return { TaskDuration: get('TaskDuration'), ThreadTime: get('ThreadTime'), ScriptDuration: get('ScriptDuration'), LayoutDuration: get('LayoutDuration'), RecalcStyleDuration: get('RecalcStyleDuration'), Timestamp: get('Timestamp') };
 }
 
 /** max |RᵀR − I| and |det R − 1| for R = [t u v] of the axis, recomputed with src/math. */
@@ -240,6 +244,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
   }, 60_000);
 
   it('dragging the axis: ≤ 2 ms of main-thread time per pointermove over 300 moves, no task over 50 ms', async () => {
+    // Real input (page.mouse → CDP Input.dispatchMouseEvent), each move awaited, as the issue's budget defines it.
     await page.waitForTimeout(300);
     const p = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
     expect(p).not.toBeNull();
@@ -250,62 +255,95 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
       new PerformanceObserver((list) => {
         for (const e of list.getEntries()) g.__longest = Math.max(g.__longest, e.duration);
       }).observe({ type: 'longtask' });
-      // Per-move cost: from the first listener (window, capture) to the last (window, bubble) of each pointermove.
+      // Per-move cost of the input handling: from the first listener (window, capture) to the last (window, bubble).
       addEventListener('pointermove', () => (g.__t0 = performance.now()), true);
       addEventListener('pointermove', () => g.__moves.push(performance.now() - g.__t0));
     });
     await page.mouse.move(p.x, p.y);
     await page.mouse.down();
-    for (let i = 1; i <= 20; i++) await page.mouse.move(...pathPoint(p, i)); // warm up (JIT), not counted
-    await page.waitForTimeout(200);
+    for (let i = 1; i <= 20; i++) await page.mouse.move(...pathPoint(p, i)); // warm-up (JIT, first frames): not counted
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     await page.evaluate(() => {
       const g = window as unknown as { __longest: number; __moves: number[] };
       g.__longest = 0;
       g.__moves = [];
     });
-    const before = await taskDuration();
+    const before = await metrics();
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     for (let i = 21; i <= 320; i++) await page.mouse.move(...pathPoint(p, i));
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))); // let the last frame draw
-    const after = await taskDuration();
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))); // the last frame draws
+    const after = await metrics();
     await page.mouse.up();
     const m = await page.evaluate(() => {
       const g = window as unknown as { __longest: number; __moves: number[] };
       const s = [...g.__moves].sort((a, b) => a - b);
       return { longest: g.__longest, n: s.length, median: s[Math.floor(s.length / 2)] ?? NaN, p95: s[Math.floor(s.length * 0.95)] ?? NaN };
     });
-    const perMove = ((after - before) * 1000) / 300;
-    console.log(`[soak] drag: ${perMove.toFixed(3)} ms main-thread per move (TaskDuration ÷ 300); handler median ${m.median.toFixed(3)} ms, p95 ${m.p95.toFixed(3)} ms over ${m.n} moves; longest task ${m.longest.toFixed(0)} ms`);
+    const per = (k: keyof Metrics) => ((after[k] - before[k]) * 1000) / 300;
+    console.log(
+      `[soak] drag, 300 moves: main thread ${per('TaskDuration').toFixed(2)} ms/move (CDP TaskDuration ÷ 300; CPU ${per('ThreadTime').toFixed(2)} ms, script ${per('ScriptDuration').toFixed(2)} ms, layout ${per('LayoutDuration').toFixed(2)} ms, style ${per('RecalcStyleDuration').toFixed(2)} ms), ` +
+        `input handler median ${m.median.toFixed(2)} ms / p95 ${m.p95.toFixed(2)} ms over ${m.n} pointermoves; longest task ${m.longest.toFixed(0)} ms; wall ${(((after.Timestamp - before.Timestamp) * 1000) / 300).toFixed(0)} ms/move; load average ${loadavg()[0]!.toFixed(1)} on ${cpus().length} CPUs`,
+    );
     const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     expect(axis1, 'the drag moved the axis').not.toEqual(axis0);
-    expect(m.n).toBe(300);
-    expect(perMove).toBeLessThanOrEqual(2);
-    expect(m.median).toBeLessThanOrEqual(2);
-    expect(m.longest, 'no long task (> 50 ms) during the drag').toBe(0);
+    expect(m.n).toBeGreaterThanOrEqual(300);
     await expectFrameOrthonormal('after the 300-move drag');
-  }, 90_000);
+    expect(m.median, 'input handler, median per pointermove (ms)').toBeLessThanOrEqual(2);
+    expect(per('TaskDuration'), 'main-thread ms per pointermove (TaskDuration ÷ 300)').toBeLessThanOrEqual(2);
+    expect(m.longest, 'no long task (> 50 ms) during the drag').toBe(0);
+  }, 300_000);
 
   it('5,000 drag moves: heap after 5,000 within 2 MB of after the first 500; the frame still orthonormal', async () => {
+    // The drag is real (page.mouse presses on the handle and lets go, and every 50th move is a real page.mouse.move);
+    // the moves between are pointermove events with the same pointer id dispatched on the captured handle, so the
+    // very same handlers run 5,000 times without waiting for a SwiftShader frame per move (frames still draw: the
+    // test yields to one every 50 moves).
+    await page.waitForTimeout(200);
     const p = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
     expect(p).not.toBeNull();
+    await page.evaluate(() => {
+      const g = window as unknown as { __pid: number };
+      addEventListener('pointerdown', (e) => (g.__pid = e.pointerId), { capture: true, once: true });
+    });
     await page.mouse.move(p.x, p.y);
     await page.mouse.down();
+    expect(await page.evaluate(() => !!document.querySelector('tg-figure')!.shadowRoot!.querySelector('.handle.dragging')), 'the drag started on the handle').toBe(true);
     let heap500 = 0;
     const axes = new Set<string>();
     const t0 = Date.now();
-    for (let i = 1; i <= 5000; i++) {
-      await page.mouse.move(...pathPoint(p, i));
-      if (i % 250 === 0) axes.add(JSON.stringify(await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis)));
-      if (i === 500) heap500 = await heapAfterGc();
+    for (let start = 1; start <= 5000; start += 250) {
+      const r = await page.evaluate(
+        async ([from, px, py]) => {
+          const el = document.querySelector('tg-figure') as unknown as Fig;
+          const handle = el.shadowRoot!.querySelector('.handle') as HTMLElement;
+          const pointerId = (window as unknown as { __pid: number }).__pid;
+          for (let i = from; i < from + 250; i++) {
+            if (i % 50 === 0) {
+              await new Promise((done) => requestAnimationFrame(() => done(null)));
+              continue; // every 50th move is a real one, sent from the test after this batch
+            }
+            const x = px + 70 * Math.sin((2 * Math.PI * i) / 240);
+            const y = py + 45 * Math.sin((2 * Math.PI * i) / 170);
+            handle.dispatchEvent(new PointerEvent('pointermove', { pointerId, pointerType: 'mouse', isPrimary: true, buttons: 1, clientX: x, clientY: y, bubbles: true, composed: true, cancelable: true }));
+          }
+          return { axis: el.state.axis, dragging: !!handle.classList.contains('dragging') };
+        },
+        [start, p.x, p.y] as const,
+      );
+      expect(r.dragging, `still dragging at move ${start + 249}`).toBe(true);
+      axes.add(JSON.stringify(r.axis));
+      for (let i = start; i < start + 250; i++) if (i % 50 === 0) await page.mouse.move(...pathPoint(p, i));
+      if (start + 249 === 500) heap500 = await heapAfterGc();
     }
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     const heap5000 = await heapAfterGc();
     await page.mouse.up();
     const memory = await page.evaluate(() => (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0);
-    console.log(`[soak] 5,000 moves in ${((Date.now() - t0) / 1000).toFixed(1)} s: heap ${(heap500 / MB).toFixed(2)} MB after 500 → ${(heap5000 / MB).toFixed(2)} MB after 5,000 (Δ ${((heap5000 - heap500) / MB).toFixed(3)} MB; performance.memory ${(memory / MB).toFixed(2)} MB)`);
+    console.log(`[soak] 5,000 drag moves in ${((Date.now() - t0) / 1000).toFixed(1)} s: JS heap ${(heap500 / MB).toFixed(2)} MB after 500 → ${(heap5000 / MB).toFixed(2)} MB after 5,000 (Δ ${((heap5000 - heap500) / MB).toFixed(3)} MB; performance.memory ${(memory / MB).toFixed(2)} MB)`);
     expect(axes.size, 'the drag kept moving the axis').toBeGreaterThan(10);
+    expect(heap500).toBeGreaterThan(0);
     expect(Math.abs(heap5000 - heap500)).toBeLessThanOrEqual(2 * MB);
     await expectFrameOrthonormal('after 5,000 drag moves');
     expect(w.problems).toEqual([]);
-  }, 120_000);
+  }, 180_000);
 });

@@ -31,7 +31,7 @@ const CALLS: readonly Call[] = [
   ['homogeneous3: Q', () => math.homogeneous3(bad([1, 2])), /^homogeneous3: Q must be a Mat3/],
   // (6.2)–(6.5)
   ['scale: s NaN', () => math.scale(NaN), /^scale: s must be a finite number, got NaN$/],
-  ['scale: two arguments', () => bad(math.scale)(1, 2), /^scale: takes 1 argument S\(s\) or 3 arguments S\(h, v, d\), got 2 arguments$/],
+  ['scale: two arguments', () => (math.scale as unknown as (...a: number[]) => unknown)(1, 2), /^scale: takes 1 argument S\(s\) or 3 arguments S\(h, v, d\), got 2 arguments$/],
   ['scale: v', () => math.scale(1, Infinity, 1), /^scale: v must be a finite number, got Infinity$/],
   ['scale: d', () => math.scale(1, 1, bad('2')), /^scale: d must be a finite number, got "2"$/],
   ['translation: b', () => math.translation(0, NaN, 0), /^translation: b must be a finite number, got NaN$/],
@@ -104,7 +104,7 @@ const CALLS: readonly Call[] = [
   ['rotationAboutAxis: Infinity axis', () => math.rotationAboutAxis(1, [0, -Infinity, 1]), /^rotationAboutAxis: axis v must be a finite non-zero vector, got \[0, -Infinity, 1\]$/],
   ['rotationAboutAxis: short axis', () => math.rotationAboutAxis(1, bad([1, 1])), /^rotationAboutAxis: axis v must be a finite non-zero vector \(a Vec3\), got \[1, 1\]$/],
   ['rotationAboutAxis: NaN angle', () => math.rotationAboutAxis(NaN, [0, 0, 1]), /^rotationAboutAxis: angle θ must be a finite number, got NaN$/],
-  ['rotationAboutAxis: missing angle', () => bad(math.rotationAboutAxis)(undefined, [0, 0, 1]), /^rotationAboutAxis: angle θ must be a finite number, got undefined$/],
+  ['rotationAboutAxis: missing angle', () => (math.rotationAboutAxis as unknown as (...a: unknown[]) => unknown)(undefined, [0, 0, 1]), /^rotationAboutAxis: angle θ must be a finite number, got undefined$/],
 ];
 
 describe('bad input throws a RangeError that names the argument', () => {

@@ -5,4 +5,4 @@ export const schema = defineSchema('axis-rotations', 'Rotation about a coordinat
   about: oneOf('z', ['x', 'y', 'z'] as const, 'rotation axis'),
   angle: angle(deg(30), { label: 'angle θ' }),
   probe: oneOf('x', ['x', 'y', 'z'] as const, 'probe vector'),
-}, { aspect: '4 / 3', reserve: '13em', reserveNarrow: '21em' });
+}, { aspect: '4 / 3', reserve: '19em', reserveNarrow: '27.5em' });

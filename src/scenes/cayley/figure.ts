@@ -240,11 +240,13 @@ export default defineFigure<State, Derived>({
       ),
       h('div', { class: 'row', style: 'border-top: 1px dashed var(--border); padding-top: 0.3em' },
         h('span', { class: 'check', style: muted }, 'printed (6.51):', math('(I + Q)(I − Q)⁻¹')),
-        h('span', { class: 'check', style: muted }, 'needs', math('det(I − Q) ='), detBook.el, h('span', { class: 'no' }, '✗ never invertible')),
+        h('span', { class: 'check', style: muted }, 'needs', math('det(I − Q) ='), detBook.el),
+        h('span', { class: 'check' }, h('span', { class: 'no' }, '✗ never invertible')),
       ),
       h('div', { class: 'row' },
         h('span', { class: 'check' }, 'corrected (6.51):', math('(Q − I)(Q + I)⁻¹')),
-        h('span', { class: 'check' }, 'needs', math('det(Q + I) ='), detFixed.el, detFixedMark.el, h('span', { style: muted }, '(0 only at 180°)')),
+        h('span', { class: 'check' }, 'needs', math('det(Q + I) ='), detFixed.el, detFixedMark.el),
+        h('span', { class: 'check', style: muted }, '(0 only at 180°)'),
       ),
     );
 

@@ -3,4 +3,4 @@ import { defineSchema, vec3 } from '../../embed/schema.ts';
 
 export const schema = defineSchema('cayley', "Cayley's formula", {
   v: vec3([0, 0, 1], { maxAbs: 100, label: 'vector v' }),
-}, { aspect: '4 / 3', reserve: '15em', reserveNarrow: '24em' });
+}, { aspect: '4 / 3', reserve: '25em', reserveNarrow: '37em' });

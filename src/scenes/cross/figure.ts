@@ -268,14 +268,13 @@ export default defineFigure<State, Derived>({
     const ghost = kit.arrow({ color: 'v', radius: 0.016, faint: true });
     const area = new Fill(kit, 2, 'v', 0.2);
     const edges = new Segments(kit, 60, 'v', 0.8);
-    const curl = new Fill(kit, 2 * ARC_N, 'fg', 0.55);
-    const curlHead = kit.arrow({ color: 'fg', radius: 0.014 });
+    const curl = new Fill(kit, 2 * ARC_N + 1, 'fg', 0.7);
     const pLabel = new LiveLabel(kit, 'v');
     const ghostLabel = new LiveLabel(kit, 'muted');
     const areaLabel = new LiveLabel(kit, 'v');
     for (const l of [pLabel, ghostLabel]) l.label.el.style.font = 'italic 700 15px/1 Georgia, serif';
     areaLabel.label.el.style.font = '600 13px/1 system-ui, sans-serif';
-    scene.add(stage.group, area.object, edges.object, curl.object, curlHead.object, ghost.object, a.object, b.object, p.object);
+    scene.add(stage.group, area.object, edges.object, curl.object, ghost.object, a.object, b.object, p.object);
 
     let last: { s: State; d: Derived } | null = null;
     const draw = (s: State, d: Derived) => {
@@ -300,16 +299,16 @@ export default defineFigure<State, Derived>({
         const pHat = unitize(d.p);
         const w = cross(pHat, u); // in the plane, 90° from u toward the second factor
         const th = d.theta ?? 0;
-        const r = Math.min(0.5 * k, 0.5 * Math.min(d.aLen, d.bLen));
-        const half = 0.035 * k;
+        const r = Math.min(0.6 * k, 0.62 * Math.min(d.aLen, d.bLen));
+        const half = 0.022 * k;
         const lift = 0.06 * r;
         const at = (ang: number, rr: number): Vec3 => {
           const c = Math.cos(ang), sn = Math.sin(ang);
           return [rr * (c * u[0] + sn * w[0]) + lift * pHat[0], rr * (c * u[1] + sn * w[1]) + lift * pHat[1], rr * (c * u[2] + sn * w[2]) + lift * pHat[2]];
         };
-        const hl = Math.min(0.2 * k, 0.6 * r);
-        const start = th * 0.15;
-        const end = Math.max(start, th * 0.85 - hl / r);
+        const hl = Math.min(0.16 * k, 0.5 * r);
+        const start = th * 0.12;
+        const end = Math.max(start, th * 0.9 - hl / r);
         let i0 = at(start, r - half), o0 = at(start, r + half);
         for (let i = 1; i < ARC_N; i++) {
           const ang = start + ((end - start) * i) / (ARC_N - 1);
@@ -319,11 +318,12 @@ export default defineFigure<State, Derived>({
           i0 = i1;
           o0 = o1;
         }
-        // Its arrowhead, along the tangent at the end.
-        const tip = at(end, r);
+        // Its flat arrowhead, in the ribbon's plane, along the tangent at the end.
+        const mid = at(end, r);
         const tan: Vec3 = [-Math.sin(end) * u[0] + Math.cos(end) * w[0], -Math.sin(end) * u[1] + Math.cos(end) * w[1], -Math.sin(end) * u[2] + Math.cos(end) * w[2]];
-        curlHead.setShown(true);
-        placeArrow(kit, curlHead, tip, scaleVector(tan, hl), k);
+        const wide = 3.2 * half;
+        const out = at(end, r + wide), inn = at(end, r - wide);
+        curl.tri(inn, out, [mid[0] + tan[0] * hl, mid[1] + tan[1] * hl, mid[2] + tan[2] * hl]);
         const c: Vec3 = scaleVector(d.corner, 0.5);
         areaLabel.set(`area ${fmt(d.pLen)}`);
         areaLabel.at(c, true);
@@ -333,7 +333,6 @@ export default defineFigure<State, Derived>({
         ghostLabel.set(`${g}×${f}`);
         ghostLabel.at([d.other[0] - pu[0] * 0.24 * k, d.other[1] - pu[1] * 0.24 * k, d.other[2] - pu[2] * 0.24 * k], s.swap);
       } else {
-        curlHead.setShown(false);
         areaLabel.at([0, 0, 0], false);
         ghostLabel.at([0, 0, 0], false);
         pLabel.set(`${f}×${g} = 0`);

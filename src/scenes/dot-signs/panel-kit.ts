@@ -23,6 +23,16 @@ const CSS = `
 .vx-group { display: inline-flex; flex-wrap: wrap; gap: 0.3em; align-items: center; }
 .vx-group > .vx-muted { font-size: 0.85em; margin-right: 0.1em; }
 .vx-hint { color: var(--muted); font-size: 0.85em; }
+.vx-table { display: inline-grid; column-gap: 0.45em; row-gap: 0.05em; align-items: baseline; font-variant-numeric: tabular-nums;
+  padding: 0.2em 0.5em; border: 1px solid var(--border); border-radius: 6px; }
+.vx-table .vx-h { font: italic 700 1em/1.3 Georgia, "Times New Roman", serif; text-align: end; white-space: nowrap; border-radius: 3px; padding: 0 0.15em; }
+.vx-table .vx-h b { font-style: normal; }
+.vx-table .vx-rl { color: var(--muted); font-style: italic; font-family: Georgia, serif; }
+.vx-table .vx-c { text-align: end; min-width: 3.1em; border-radius: 3px; padding: 0 0.15em; }
+.vx-table .vx-op { color: var(--muted); text-align: center; }
+.vx-table .vx-foot { border-top: 1.5px solid var(--fg); padding-top: 0.1em; font-weight: 700; }
+.vx-table .vx-footl { text-align: end; padding-top: 0.1em; }
+.vx-table .lit { background: color-mix(in srgb, var(--highlight) 45%, transparent); }
 @container fig (max-width: 559px) {
   .vx-box.vx-wide { flex-basis: 100%; }
 }
@@ -84,6 +94,79 @@ export function classSetter(el: HTMLElement, base: string): (cls: string) => voi
 /** Children kept on one line (an equation's term): lines break only between terms. */
 export function t(...children: (Node | string)[]): HTMLElement {
   return h('span', { class: 'vx-t' }, ...children);
+}
+
+export interface TableColumn {
+  /** A column of numbers, with its head (a vector's name) and hover key; or an operator column ('×', '='). */
+  head?: Node | string;
+  key?: string;
+  op?: string;
+}
+
+/**
+ * A small table of vectors by component: a row-label column (x, y, z), then the columns, optionally a footer cell
+ * under the last column (e.g. the sum a · b). Built once; `set` writes only changed texts.
+ */
+export class VectorTable {
+  readonly el: HTMLElement;
+  private readonly cols: ({ set(text: string): void; el: HTMLElement }[] | null)[] = [];
+  private readonly keyed: { key: string; els: HTMLElement[] }[] = [];
+  private readonly foot: { set(text: string): void; el: HTMLElement } | null;
+
+  constructor(label: string, columns: readonly TableColumn[], opts: { footLabel?: Node; onHover?: (key: string | null) => void } = {}) {
+    const n = columns.length + 1;
+    this.el = h('div', { class: 'vx-table', role: 'table', 'aria-label': label });
+    this.el.style.gridTemplateColumns = `repeat(${n}, auto)`;
+    const heads: HTMLElement[] = [h('span', { class: 'vx-h', role: 'columnheader' })];
+    columns.forEach((c) => heads.push(h('span', { class: 'vx-h', role: 'columnheader' }, c.head ?? '')));
+    this.el.append(...heads);
+    const perCol: HTMLElement[][] = columns.map((_, i) => [heads[i + 1]]);
+    columns.forEach((c) => this.cols.push(c.op === undefined ? [] : null));
+    ['x', 'y', 'z'].forEach((axis) => {
+      this.el.append(h('span', { class: 'vx-rl', role: 'rowheader' }, axis));
+      columns.forEach((c, i) => {
+        if (c.op !== undefined) {
+          this.el.append(h('span', { class: 'vx-op', 'aria-hidden': 'true' }, c.op));
+          return;
+        }
+        const t = liveText('vx-c');
+        t.el.setAttribute('role', 'cell');
+        this.cols[i]!.push(t);
+        perCol[i].push(t.el);
+        this.el.append(t.el);
+      });
+    });
+    if (opts.footLabel) {
+      const lab = h('span', { class: 'vx-footl' }, opts.footLabel);
+      lab.style.gridColumn = `1 / ${n}`;
+      const f = liveText('vx-c vx-foot');
+      this.el.append(lab, f.el);
+      this.foot = f;
+    } else this.foot = null;
+    columns.forEach((c, i) => {
+      if (c.key) this.keyed.push({ key: c.key, els: perCol[i] });
+    });
+    if (opts.onHover) {
+      const hover = opts.onHover;
+      for (const k of this.keyed) for (const el of k.els) el.addEventListener('pointerenter', () => hover(k.key));
+      this.el.addEventListener('pointerleave', () => hover(null));
+    }
+  }
+
+  /** Writes column `i` (counting number and operator columns alike) from a vector. */
+  set(i: number, v: Vec3, digits = 2): void {
+    const col = this.cols[i];
+    if (!col) return;
+    for (let r = 0; r < 3; r++) col[r].set(fmt(v[r], digits));
+  }
+
+  setFoot(text: string): void {
+    this.foot?.set(text);
+  }
+
+  highlight(key: string | null): void {
+    for (const k of this.keyed) for (const el of k.els) el.classList.toggle('lit', k.key === key);
+  }
 }
 
 /** A plain button. */

@@ -135,9 +135,9 @@ export default defineFigure<State, Derived>({
         ),
       ),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' =', xy.el),
-        h('span', { class: 'check' }, b('z'), ' =', z.el),
-        h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' = ', b('z'), xyMark.el, xyWords.el),
+        h('span', { class: 'check' }, h('span', {}, b('x'), ' × ', b('y'), ' ='), xy.el),
+        h('span', { class: 'check' }, h('span', {}, b('z'), ' ='), z.el),
+        h('span', { class: 'check' }, h('span', {}, b('x'), ' × ', b('y'), ' = ', b('z')), xyMark.el, xyWords.el),
       ),
       h('div', { class: 'row' }, rule.el),
     );

@@ -47,8 +47,8 @@ const OFFSET = 1.5;
 const SIZE = 0.8; // each copy's scale
 const SHIFT = -0.12; // the x-axes reach further right than the z-axes reach left: centre the pair by eye
 const CENTRES: readonly Vec3[] = [
-  [(SHIFT - OFFSET) * RIGHT[0], -0.25, (SHIFT - OFFSET) * RIGHT[2]],
-  [(SHIFT + OFFSET) * RIGHT[0], -0.25, (SHIFT + OFFSET) * RIGHT[2]],
+  [(SHIFT - OFFSET) * RIGHT[0], -0.3, (SHIFT - OFFSET) * RIGHT[2]],
+  [(SHIFT + OFFSET) * RIGHT[0], -0.3, (SHIFT + OFFSET) * RIGHT[2]],
 ];
 const AXIS_LEN = 1.3;
 const F_AT: Vec3 = [0.1, 0.1, 0];
@@ -259,7 +259,8 @@ export default defineFigure<State, Derived>({
         const a = kit.arrow({ color: name, label: name, key: name, radius: 0.01 });
         a.set(c, [dir[0] * AXIS_LEN * SIZE, dir[1] * AXIS_LEN * SIZE, dir[2] * AXIS_LEN * SIZE]);
         const neg = kit.polyline(2, 'muted', 0.5);
-        neg.set([c[0], c[1], c[2], c[0] - dir[0] * AXIS_LEN * SIZE, c[1] - dir[1] * AXIS_LEN * SIZE, c[2] - dir[2] * AXIS_LEN * SIZE]);
+        const back = 0.7 * AXIS_LEN * SIZE; // the negative half-axes, a little shorter (room for the titles above)
+        neg.set([c[0], c[1], c[2], c[0] - dir[0] * back, c[1] - dir[1] * back, c[2] - dir[2] * back]);
         scene.add(a.object, neg.object);
       }
       const base = multiply(translation(c[0], c[1], c[2]), scale(SIZE));
@@ -280,7 +281,7 @@ export default defineFigure<State, Derived>({
       const formula = [math(...NAMES['y-x'][i === 0 ? 'left' : 'right']), math(...NAMES['z-z'][i === 0 ? 'left' : 'right'])];
       const words = h('span', { style: 'font: 500 0.85em/1.2 system-ui, sans-serif; color: var(--muted)' });
       el.append(...formula, h('br'), words);
-      title.world.set(c[0], c[1] + (AXIS_LEN + 0.75) * SIZE, c[2]);
+      title.world.set(c[0], c[1] + (AXIS_LEN + 0.62) * SIZE, c[2]);
       return { ghost, f, image, route, end, title, formula, words, base };
     });
     const sign = kit.label('≠', 'warn');

@@ -103,7 +103,8 @@ export default defineFigure<State, Derived>({
       return b;
     };
     const style = h('style', {}, `.pv-group { margin: 0; } .pv-slider input { width: 7.5em; }
-@container fig (max-width: 559px) { .pv-slider input { width: 4.9em; } .pv-slider .readout { min-width: 2.9em; } }`);
+@container fig (max-width: 559px) { .pv-slider input { width: 4.9em; } .pv-slider .readout { min-width: 2.9em; }
+  .pv-eq { gap: 0.3em 0.4em; } .pv-eq .matrix { --cell-w: 2.8em; } }`);
     ctx.controls.append(
       style,
       h('span', { class: 'row pv-group' },
@@ -123,16 +124,16 @@ export default defineFigure<State, Derived>({
     const mTPV = new MatrixView({ label: 'T P and T V as columns', rows: 4, cols: 2, colKeys: ['TP', 'TV'], rowKeys: [null, null, null, 'w'], onHover: hover });
     const pMoves = liveText('cell');
     const vMoves = liveText('cell');
-    pMoves.el.style.minWidth = vMoves.el.style.minWidth = '9.8em';
+    pMoves.el.style.minWidth = vMoves.el.style.minWidth = '9.4em';
     const tvMark = liveText('yes');
     const diffMark = liveText('yes');
     const m = (t: string) => h('span', { class: 'm' }, t);
     ctx.panel.append(
       h('div', { class: 'row pv-eq' }, mT.el, mPV.el, h('span', { class: 'op' }, '='), mTPV.el,
-        h('span', { style: 'color: var(--muted); font-size: 0.9em; max-width: 16em' }, 'T [x y z w]ᵀ = [x + aw, y + bw, z + cw, w]ᵀ: the offset arrives multiplied by w.'),
+        h('span', { style: 'color: var(--muted); font-size: 0.9em; max-width: 14em' }, 'T [x y z w]ᵀ = [x + aw, y + bw, z + cw, w]ᵀ: the offset arrives multiplied by w.'),
       ),
-      h('div', { class: 'row' }, h('span', { class: 'check' }, m('P'), ' has ', m('w'), ' = 1, moves by', pMoves.el)),
-      h('div', { class: 'row' }, h('span', { class: 'check' }, m('V'), ' has ', m('w'), ' = 0, moves by', vMoves.el)),
+      h('div', { class: 'row' }, h('span', { class: 'check' }, h('span', {}, m('P'), ' (', m('w'), ' = 1) moves by'), pMoves.el)),
+      h('div', { class: 'row' }, h('span', { class: 'check' }, h('span', {}, m('V'), ' (', m('w'), ' = 0) moves by'), vMoves.el)),
       h('div', { class: 'row' },
         h('span', { class: 'check' }, m('TV = V'), tvMark.el),
         h('span', { class: 'check', title: 'the difference of two points is a vector: the w’s cancel, 1 − 1 = 0' }, m('TP − P = [a b c 0]ᵀ'), diffMark.el),

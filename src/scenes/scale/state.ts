@@ -2,7 +2,7 @@
 import { defineSchema, oneOf, vec3 } from '../../embed/schema.ts';
 
 export const schema = defineSchema('scale', 'Scaling and translation', {
-  scale: vec3([1.5, 1, 0.75], { maxAbs: 4, label: 'scale factors (h, v, d)' }),
-  offset: vec3([0, 0, 0], { maxAbs: 4, label: 'translation (a, b, c)' }),
+  scale: vec3([1.5, 1, 0.75], { maxAbs: 3, label: 'scale factors (h, v, d)' }),
+  offset: vec3([0, 0, 0], { maxAbs: 3, label: 'translation (a, b, c)' }),
   order: oneOf('scale-then-translate', ['scale-then-translate', 'translate-then-scale'] as const, 'order of S and T'),
-}, { aspect: '4 / 3', reserve: '15em', reserveNarrow: '24em' });
+}, { aspect: '4 / 3', reserve: '25.5em', reserveNarrow: '33.5em' });
