@@ -43,8 +43,8 @@ export function chapterFiles(dir: string): string[] {
 /** Renders every `*.md` in `dir`, concatenated in file-name order. Never throws on content errors: they are returned. */
 export function renderChapter(dir: string): Chapter {
   const files = chapterFiles(dir);
-  const sources = files.map((path) => ({ path, name: relative(process.cwd(), path) || path, src: readFileSync(path, 'utf8') }));
-  return renderSources(sources.map(({ name, src }) => ({ name, src })), files);
+  const sources = files.map((path) => ({ name: relative(process.cwd(), path) || path, src: readFileSync(path, 'utf8') }));
+  return renderSources(sources, files);
 }
 
 /** The same, from in-memory sources (tests and tools). */

@@ -34,7 +34,7 @@ beforeAll(async () => {
   });
   cdp = await page.context().newCDPSession(page);
   await cdp.send('Performance.enable');
-  await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+  await page.waitForFunction(() => (document.querySelector('tg-figure') as unknown as Fig | null)?.status === 'live', null, { timeout: 30_000 });
 });
 afterAll(async () => {
   await w?.close();
@@ -95,7 +95,7 @@ function parseSci(text: string): number {
 }
 
 async function expectFrameOrthonormal(where: string): Promise<void> {
-  const s = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state);
+  const s = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state);
   expect(Math.abs(Math.hypot(...s.axis) - 1), `${where}: |axis| = 1`).toBeLessThan(1e-12);
   const e = frameError(s.axis);
   expect(e.orth, `${where}: max |RᵀR − I| from src/math`).toBeLessThanOrEqual(2e-15);
@@ -187,7 +187,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     expect(totals.bad).toEqual([]);
     expect(totals.accepted).toBeGreaterThan(2000);
     expect(totals.refused).toBeGreaterThan(2000);
-    await page.evaluate(() => (document.querySelector('tg-figure') as Fig).setState({ playing: false, step: 0, axis: [-0.48, 0.6, 0.64], angle: 1 }));
+    await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).setState({ playing: false, step: 0, axis: [-0.48, 0.6, 0.64], angle: 1 }));
     await expectFrameOrthonormal('after 10,000 setState calls');
     expect(w.problems).toEqual([]);
   }, 120_000);
@@ -222,7 +222,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
   it('hostile hashes: markup stays text, 10 kB of junk is refused with a message, no dialog, no error', async () => {
     await page.goto('about:blank');
     await page.goto(`${url}&axis=<img src=x onerror=alert(1)>&angle=<svg onload=alert(2)>`);
-    await page.waitForFunction(() => !!(document.querySelector('tg-figure') as Fig | null)?.state);
+    await page.waitForFunction(() => !!(document.querySelector('tg-figure') as unknown as Fig | null)?.state);
     await page.waitForTimeout(300);
     const r1 = await page.evaluate(() => {
       const el = document.querySelector('tg-figure') as unknown as Fig;
@@ -240,13 +240,13 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     expect(w.problems).toEqual([]);
     await page.goto('about:blank');
     await page.goto(url);
-    await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+    await page.waitForFunction(() => (document.querySelector('tg-figure') as unknown as Fig | null)?.status === 'live', null, { timeout: 30_000 });
   }, 60_000);
 
   it('dragging the axis: ≤ 2 ms of main-thread time per pointermove over 300 moves, no task over 50 ms', async () => {
     // Real input (page.mouse → CDP Input.dispatchMouseEvent), each move awaited, as the issue's budget defines it.
     await page.waitForTimeout(300);
-    const p = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
+    const p = (await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).handlePosition('axis')))!;
     expect(p).not.toBeNull();
     await page.evaluate(() => {
       const g = window as unknown as { __longest: number; __moves: number[]; __t0: number };
@@ -269,7 +269,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
       g.__moves = [];
     });
     const before = await metrics();
-    const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
+    const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state.axis);
     for (let i = 21; i <= 320; i++) await page.mouse.move(...pathPoint(p, i));
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))); // the last frame draws
     const after = await metrics();
@@ -284,7 +284,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
       `[soak] drag, 300 moves: main thread ${per('TaskDuration').toFixed(2)} ms/move (CDP TaskDuration ÷ 300; CPU ${per('ThreadTime').toFixed(2)} ms, script ${per('ScriptDuration').toFixed(2)} ms, layout ${per('LayoutDuration').toFixed(2)} ms, style ${per('RecalcStyleDuration').toFixed(2)} ms), ` +
         `input handler median ${m.median.toFixed(2)} ms / p95 ${m.p95.toFixed(2)} ms over ${m.n} pointermoves; longest task ${m.longest.toFixed(0)} ms; wall ${(((after.Timestamp - before.Timestamp) * 1000) / 300).toFixed(0)} ms/move; load average ${loadavg()[0]!.toFixed(1)} on ${cpus().length} CPUs`,
     );
-    const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
+    const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state.axis);
     expect(axis1, 'the drag moved the axis').not.toEqual(axis0);
     expect(m.n).toBeGreaterThanOrEqual(300);
     await expectFrameOrthonormal('after the 300-move drag');
@@ -299,7 +299,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     // very same handlers run 5,000 times without waiting for a SwiftShader frame per move (frames still draw: the
     // test yields to one every 50 moves).
     await page.waitForTimeout(200);
-    const p = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
+    const p = (await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).handlePosition('axis')))!;
     expect(p).not.toBeNull();
     await page.evaluate(() => {
       const g = window as unknown as { __pid: number };

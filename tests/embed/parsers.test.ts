@@ -281,7 +281,7 @@ describe('hash parser (embed.html#figure=…)', () => {
         expect(t.ok, JSON.stringify(back.partial)).toBe(true);
         if (!t.ok) return;
         for (const [k, f] of Object.entries(schema.fields)) {
-          if (f.kind === 'vec3') (t.value[k] as number[]).forEach((c, i) => expect(Math.abs(c - (s.value[k] as number[])[i]!)).toBeLessThanOrEqual(5.1e-5));
+          if (f.kind === 'vec3') (t.value[k] as readonly number[]).forEach((c, i) => expect(Math.abs(c - (s.value[k] as readonly number[])[i]!)).toBeLessThanOrEqual(5.1e-5));
           else if (f.kind === 'angle') expect(Math.abs((t.value[k] as number) - (s.value[k] as number))).toBeLessThanOrEqual((0.0051 * Math.PI) / 180);
           else if (f.kind === 'number') expect(Math.abs((t.value[k] as number) - (s.value[k] as number))).toBeLessThanOrEqual(5.1e-5);
           else expect(t.value[k]).toEqual(s.value[k]);
@@ -383,7 +383,7 @@ describe('message / setState objects (tg:set-state → el.setState → applyPart
     if (!r.ok) return;
     axis[0] = NaN;
     expect(r.value.axis).toEqual([1, 2, 3]);
-    expect(() => ((r.value.axis as number[])[0] = 5)).toThrow(TypeError);
+    expect(() => ((r.value.axis as unknown as number[])[0] = 5)).toThrow(TypeError);
   });
 });
 

@@ -108,7 +108,7 @@ describe('(6.64) R(θ, v) = R R(θ, z) Rᵀ', () => {
 
   it('(6.64) for v = z, R R(θ, z) Rᵀ = R(θ, z)', () => {
     expect(rotationAboutAxisByFrames(0.4, [0, 0, 1])).toBeCloseArray(rotationZ(0.4), 1e-16);
-    expect(rotationAboutAxis(0.4, [0, 0, 1])).toBeCloseArray(rotationZ(0.4), 0);
+    expect(rotationAboutAxis(0.4, [0, 0, 1])).toBeCloseArray(rotationZ(0.4), 2.3e-16);
   });
 
   it.each(DEGENERATE_AXES)('(6.64) closed form = literal product for the degenerate axis %s', (_name, v) => {

@@ -2,6 +2,9 @@
 // plus the source's claims that were checked and hold.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { scanTitles } from '../tools/equations.ts';
 import './matchers.ts';
 import {
   angleArb, axisArb, det3Sarrus, glInverse3, identityN, matmulN, matmulShaped, maxDiffOf, threeRotationAxis, transposeN, unitRef, upperLeft,
@@ -284,5 +287,19 @@ describe('check (6.60) (6.64) the card\'s R has rows t, u, v; (6.60)\'s R has th
       const r = [Q.slice(0, 3), Q.slice(3, 6), Q.slice(6, 9)];
       expect(cross(r[0] as number[], r[1] as number[])).toBeCloseArray(r[2] as number[], 1e-15);
     }), { numRuns: 1000 });
+  });
+});
+
+describe('ERRATA.md', () => {
+  it('names only tests that exist (every quoted or bracketed erratum/check/(6.N) title is a describe/it title here)', () => {
+    const dir = import.meta.dirname;
+    const doc = readFileSync(join(dir, 'ERRATA.md'), 'utf8');
+    const named = [
+      ...[...doc.matchAll(/"((?:erratum|check) \(6\.\d+\)[^"]*|\(6\.\d+\)[^"]*)"/g)].map((m) => m[1] as string),
+      ...[...doc.matchAll(/\[((?:erratum|check) \(6\.[^\]]*)\]/g)].map((m) => m[1] as string),
+    ];
+    const titles = new Set(readdirSync(dir).filter((f) => f.endsWith('.test.ts')).flatMap((f) => scanTitles(readFileSync(join(dir, f), 'utf8')).map(([t]) => t)));
+    expect(named.length).toBeGreaterThan(30);
+    expect(named.filter((n) => !titles.has(n))).toEqual([]);
   });
 });

@@ -65,6 +65,16 @@ function math(...parts: (string | [string] | Node)[]): HTMLElement {
   return el;
 }
 
+/** A check: its parts with one space between each (.check is inline text, not a flex row). */
+function check(...parts: (Node | string)[]): HTMLElement {
+  const el = h('span', { class: 'check' });
+  parts.forEach((p, i) => {
+    if (i) el.append(' ');
+    el.append(p);
+  });
+  return el;
+}
+
 export default defineFigure<State, Derived>({
   schema,
   angleField: 'angle',
@@ -164,15 +174,14 @@ export default defineFigure<State, Derived>({
       const c = Number(td.dataset.c);
       if (c < 3) colCells[c].push(td);
     }
-    const colWord = liveText('');
     const colValue = liveText('cell');
     const rule = liveText('badge');
     const ruleMark = liveText('yes');
     ctx.panel.append(
       h('div', { class: 'row' }, mR.el, h('span', { class: 'op' }, '·'), mP.el, h('span', { class: 'op' }, '='), mImage.el),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, math('R\u2009', h('b', {}, probeName.el)), ' = ', colWord.el, ' =', colValue.el),
-        h('span', { class: 'check' }, rule.el, ruleMark.el),
+        check(math('R\u2009', h('b', {}, probeName.el)), colValue.el),
+        check(rule.el, ruleMark.el),
       ),
       h('div', { class: 'row', style: 'color: var(--muted)' },
         h('span', {}, 'Read ', math('R'), ' by its columns: column ', math('k'), ' is where axis ', math('k'), ' lands.')),
@@ -198,8 +207,7 @@ export default defineFigure<State, Derived>({
             }
           });
         }
-        colWord.set(COLUMN_WORD[s.probe]);
-        colValue.set(fmtVec(d.image));
+        colValue.set(`= ${COLUMN_WORD[s.probe]} = ${fmtVec(d.image)}`);
         const where = axisWord(d.quarter) ?? fmtVec(d.quarter);
         if (d.onAxis) {
           rule.set(`${s.probe} is the axis of the turn: it stays put`);

@@ -95,6 +95,21 @@ function math(...parts: (string | [string] | Node)[]): HTMLElement {
 /** 𝕏 with a bold subscript v. */
 const Xv = () => h('span', {}, '𝕏', h('sub', {}, h('b', {}, 'v')));
 
+/** A check: its parts with one space between each (.check is inline text, not a flex row). */
+function check(...parts: (Node | string)[]): HTMLElement {
+  const el = h('span', { class: 'check' });
+  parts.forEach((p, i) => {
+    if (i) el.append(' ');
+    el.append(p);
+  });
+  return el;
+}
+const styled = (style: string, ...parts: (Node | string)[]) => {
+  const el = check(...parts);
+  el.setAttribute('style', style);
+  return el;
+};
+
 export default defineFigure<State, Derived>({
   schema,
   handles: [{ id: 'v', field: 'v', kind: 'free', label: 'Tip of the vector v', radius: 2.6 }],
@@ -225,28 +240,28 @@ export default defineFigure<State, Derived>({
     ctx.panel.append(
       h('div', { class: 'row', style: 'align-items: flex-end' }, mX.el, mQ.el, mV.el, mBack.el),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, math('‖', ['v'], '‖ ='), normText.el),
-        h('span', { class: 'check' }, math('θ = 2 atan‖', ['v'], '‖ ='), theta.el),
-        h('span', { class: 'check', style: 'flex-wrap: wrap' }, '(6.50)', math('arccos((1 − ', ['v'], '·', ['v'], ')/(1 + ', ['v'], '·', ['v'], ')) ='), h('span', { class: 'check' }, thetaAc.el, thetaMark.el)),
+        check(math('‖', ['v'], '‖ ='), normText.el),
+        check(math('θ = 2 atan‖', ['v'], '‖ ='), theta.el),
+        styled('white-space: normal', '(6.50)', math('arccos((1 − ', ['v'], '·', ['v'], ')/(1 + ', ['v'], '·', ['v'], ')) ='), check(thetaAc.el, thetaMark.el)),
       ),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, math('det(I − ', Xv(), ') = 1 + ', ['v'], '·', ['v'], ' ='), detIX.el, detIXMark.el),
-        h('span', { class: 'check' }, math('Q', 'ᵀ', 'Q = I, det Q = 1'), orth.el),
-        h('span', { class: 'check' }, math('Q', ['v'], ' = ', ['v']), axisMark.el),
-        h('span', { class: 'check' }, math('Q = R(θ, ', ['v'], ')'), h('span', { style: muted }, '(6.64)'), matchMark.el),
+        check(math('det(I − ', Xv(), ') = 1 + ', ['v'], '·', ['v'], ' ='), detIX.el, detIXMark.el),
+        check(math('Q', 'ᵀ', 'Q = I, det Q = 1'), orth.el),
+        check(math('Q', ['v'], ' = ', ['v']), axisMark.el),
+        check(math('Q = R(θ, ', ['v'], ')'), h('span', { style: muted }, '(6.64)'), matchMark.el),
       ),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, 'round trip: max |', math(['v'], '′ − ', ['v']), '| =', backErr.el, backMark.el),
+        check('round trip:', h('span', {}, 'max |', math(['v'], '′ − ', ['v']), '|'), '=', backErr.el, backMark.el),
       ),
       h('div', { class: 'row', style: 'border-top: 1px dashed var(--border); padding-top: 0.3em' },
-        h('span', { class: 'check', style: muted }, 'printed (6.51):', math('(I + Q)(I − Q)⁻¹')),
-        h('span', { class: 'check', style: muted }, 'needs', math('det(I − Q) ='), detBook.el),
-        h('span', { class: 'check' }, h('span', { class: 'no' }, '✗ never invertible')),
+        styled(muted, 'printed (6.51):', math('(I + Q)(I − Q)⁻¹')),
+        styled(muted, 'needs', math('det(I − Q) ='), detBook.el),
+        h('span', { class: 'no' }, '✗ never invertible'),
       ),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, 'corrected (6.51):', math('(Q − I)(Q + I)⁻¹')),
-        h('span', { class: 'check' }, 'needs', math('det(Q + I) ='), detFixed.el, detFixedMark.el),
-        h('span', { class: 'check', style: muted }, '(0 only at 180°)'),
+        check('corrected (6.51):', math('(Q − I)(Q + I)⁻¹')),
+        check('needs', math('det(Q + I) ='), detFixed.el, detFixedMark.el),
+        styled(muted, '(0 only at 180°)'),
       ),
     );
 

@@ -133,29 +133,27 @@ export default defineFigure<State, Derived>({
   },
 
   panel(ctx) {
-    const swap = toggle('Swap: show b × a', 'Swap back: show a × b', (on) => ctx.setState({ swap: on }));
+    const swap = toggle('Show b × a', 'Show a × b', (on) => ctx.setState({ swap: on }));
     const demo = (a: Vec3, b: Vec3) => ctx.setState({ a, b, swap: false });
-    const parallel = button('Parallel (b = 2a)', 'b = 2a: parallel vectors, θ = 0°, so a × b = 0', () => {
+    const parallel = button('Parallel', 'b = 2a: parallel vectors, θ = 0°, so a × b = 0', () => {
       const a = ctx.getState().a;
       const big = Math.max(Math.abs(a[0]), Math.abs(a[1]), Math.abs(a[2])) * 2 > MAX;
       // 2a while it fits the ±6 box, else a/2: exact either way (scaling by 2 is exact), so a × b is exactly 0.
       ctx.setState({ b: scaleVector(a, big ? 0.5 : 2), swap: false });
     });
     ctx.controls.append(
-      swap.el,
+      h('span', { class: 'vx-group' },
+        swap.el,
+        button('Worked example', 'a = (1, 2, 2), b = (3, 0, 4): a × b = (8, 2, −6)', () => demo([1, 2, 2], [3, 0, 4])),
+        parallel),
       h('span', { class: 'vx-group', role: 'group', 'aria-label': 'The axes, around the cycle' },
         h('span', { class: 'vx-muted' }, 'Axes:'),
         button('x × y = z', '(6.23) a = x, b = y', () => demo([1, 0, 0], [0, 1, 0])),
         button('y × z = x', '(6.24) a = y, b = z', () => demo([0, 1, 0], [0, 0, 1])),
         button('z × x = y', '(6.25) a = z, b = x', () => demo([0, 0, 1], [1, 0, 0]))),
-      h('span', { class: 'vx-group' },
-        button('Worked example', 'a = (1, 2, 2), b = (3, 0, 4): a × b = (8, 2, −6)', () => demo([1, 2, 2], [3, 0, 4])),
-        parallel),
     );
 
     const hover = (key: string | null) => ctx.highlight(key);
-    const mA = new MatrixView({ label: 'a', rows: 3, cols: 1, caption: m(['a', 'key-a'], ' ='), colKeys: ['a'], onHover: hover });
-    const mB = new MatrixView({ label: 'b', rows: 3, cols: 1, caption: m(['b', 'key-b'], ' ='), colKeys: ['b'], onHover: hover });
     // χ_first · second = first × second, with the names swapped in place.
     const chiSub = liveText('');
     const secName = liveText('');
@@ -176,7 +174,7 @@ export default defineFigure<State, Derived>({
       h('span', {}, t(m('‖', ['a'], '‖ ‖', ['b'], '‖ sin θ = ')), ' ', t(la.el, ' × ', lb.el, ' × sin ', th.el), ' ', t(m(' = '), sf.el, ' ', areaOk.el)));
     box26.classList.add('vx-wide');
 
-    const pa = num(2.6), pb = num(2.6);
+    const pa = num(0), pb = num(0);
     const paOk = mark(), pbOk = mark();
     const pName1 = liveText(''), pName2 = liveText('');
     const other = liveText('vx-num');
@@ -192,23 +190,21 @@ export default defineFigure<State, Derived>({
 
     ctx.panel.append(
       styleElement(),
-      h('div', { class: 'row' }, mA.el, mB.el, badge),
+      h('div', { class: 'row' }, badge),
       h('div', { class: 'vx-eqs' }, boxChi, box26),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, m('(6.22)  (', pName1.el, ') · ', ['a'], ' ='), pa.el, paOk.el),
-        h('span', { class: 'check' }, m('(', pName2.el, ') · ', ['b'], ' ='), pb.el, pbOk.el)),
+        t(m('(6.22)  (', pName1.el, ') · ', ['a'], ' = '), pa.el, ' ', paOk.el),
+        t(m('(', pName2.el, ') · ', ['b'], ' = '), pb.el, ' ', pbOk.el)),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, m('(6.21)  ', antiL.el, ' = '), other.el, m(' = −(', antiR.el, ')'), antiOk.el)),
+        h('span', {}, t(m('(6.21)  ', antiL.el, ' = ')), ' ', t(other.el), ' ', t(m(' = −(', antiR.el, ')'), ' ', antiOk.el))),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, m('(', ['a'], ' · ', ['b'], ')² + ‖', ['a'], ' × ', ['b'], '‖² = '), ab2.el, ' + ', p2.el, m(' = '), lens2.el, m(' = (‖', ['a'], '‖ ‖', ['b'], '‖)²'), lagOk.el)),
+        h('span', {}, t(m('(', ['a'], ' · ', ['b'], ')² + ‖', ['a'], ' × ', ['b'], '‖² = ')), ' ', t(ab2.el, ' + ', p2.el), ' ', t(m(' = '), lens2.el), ' ', t(m(' = (‖', ['a'], '‖ ‖', ['b'], '‖)²'), ' ', lagOk.el))),
     );
 
     return {
       update(s, d) {
         swap.set(s.swap);
         const [f, g] = name(s.swap);
-        mA.update(s.a);
-        mB.update(s.b);
         chiSub.set(f);
         secName.set(g);
         prodName.set(`${f}×${g}`);
@@ -251,8 +247,6 @@ export default defineFigure<State, Derived>({
         parallel.disabled = d.aLen === 0;
       },
       highlight(key) {
-        mA.highlight(key === 'a' ? 'a' : null);
-        mB.highlight(key === 'b' ? 'b' : null);
         mProd.highlight(key === 'p' ? 'p' : null);
       },
     };

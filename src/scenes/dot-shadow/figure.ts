@@ -3,10 +3,9 @@
 // a · b / ‖b‖ = ‖a‖ cos θ, and what is left over, a − a_b, is perpendicular to b: (a − a_b) · b = 0.
 import { angleBetween, componentAlong, dot, length, scaleVector, sub, unitize, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h } from '../../embed/dom.ts';
-import { MatrixView } from '../../embed/matrix-view.ts';
-import { box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from '../dot-signs/panel-kit.ts';
-import { Fill, LiveLabel, Segments, VectorStage, placeArrow } from '../dot-signs/vector-stage.ts';
+import { fmt, h, liveText } from '../../embed/dom.ts';
+import { VectorTable, box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from '../dot-signs/panel-kit.ts';
+import { Fill, Segments, VectorStage, placeArrow } from '../dot-signs/vector-stage.ts';
 import { schema } from './state.ts';
 
 interface State {
@@ -89,36 +88,36 @@ export default defineFigure<State, Derived>({
 
   panel(ctx) {
     const setB = (b: Vec3) => ctx.setState({ b });
-    const flip = button('Reverse and double b', 'b → −2b: the shadow does not change (the sign and scale of b cancel in (6.14))', () => {
+    const flip = button('b → −2b', 'Reverse and double b: the shadow does not change (the sign and scale of b cancel in (6.14))', () => {
       // −2b while it fits the ±10 box, else −b/2: either way the shadow must not move.
       const b = ctx.getState().b;
       const f = Math.max(Math.abs(b[0]), Math.abs(b[1]), Math.abs(b[2])) * 2 <= MAX ? -2 : -0.5;
       setB([b[0] * f, b[1] * f, b[2] * f].map((x) => (x === 0 ? 0 : x)) as unknown as Vec3);
     });
-    const unit = button('Unit b', 'b → b/‖b‖: then b · b = 1 and a · b alone is the signed shadow length', () => {
+    const unit = button('b/‖b‖', 'Unitize b: then b · b = 1 and a · b alone is the signed shadow length', () => {
       const b = ctx.getState().b;
       setB(unitize(b));
     });
     ctx.controls.append(
       h('span', { class: 'vx-group' },
         button('Running example', 'a = (1, 2, 2), b = (3, 0, 4): a_b = (11/25) b = (1.32, 0, 1.76)', () => ctx.setState({ a: [1, 2, 2], b: [3, 0, 4] })),
-        flip, unit),
-      h('span', { class: 'vx-group', role: 'group', 'aria-label': 'Dot with an axis: read off a component' },
-        h('span', { class: 'vx-muted' }, 'Read off a component:'),
-        button('b = x', 'b = x: the shadow length is a · x = a_x', () => setB([1, 0, 0])),
-        button('b = y', 'b = y: the shadow length is a · y = a_y', () => setB([0, 1, 0])),
-        button('b = z', 'b = z: the shadow length is a · z = a_z', () => setB([0, 0, 1]))),
+        flip),
+      h('span', { class: 'vx-group', role: 'group', 'aria-label': 'Set b to a unit vector' },
+        h('span', { class: 'vx-muted' }, 'Unit b:'),
+        button('x', 'b = x: the shadow length is a · x = a_x, the x component of a', () => setB([1, 0, 0])),
+        button('y', 'b = y: the shadow length is a · y = a_y, the y component of a', () => setB([0, 1, 0])),
+        button('z', 'b = z: the shadow length is a · z = a_z, the z component of a', () => setB([0, 0, 1])),
+        unit),
     );
 
     const hover = (key: string | null) => ctx.highlight(key);
-    const col = (label: string, key: string, caption: Node) => new MatrixView({ label, rows: 3, cols: 1, caption, colKeys: [key], onHover: hover });
-    const mA = col('a', 'a', m(['a', 'key-a'], ' ='));
-    const mB = col('b', 'b', m(['b', 'key-b'], ' ='));
-    const mC = col('a sub b, the component of a along b', 'ab', m(['a', 'key-c'], h('sub', { class: 'key-c' }, 'b'), ' ='));
-    const mP = col('a minus a sub b', 'perp', m(['a'], ' − ', ['a'], h('sub', {}, 'b'), ' ='));
-    // The column heads print the hover key; show the vectors' names instead.
-    mC.el.querySelector('.matrix-heads b')?.replaceChildren('a', h('sub', {}, 'b'));
-    mP.el.querySelector('.matrix-heads b')?.replaceChildren('a − a', h('sub', {}, 'b'));
+    const sub = (x: string) => h('sub', {}, x);
+    const table = new VectorTable('a, b, the component a sub b and the rest a minus a sub b', [
+      { head: m(['a', 'key-a']), key: 'a' },
+      { head: m(['b', 'key-b']), key: 'b' },
+      { head: m(['a', 'key-c'], h('sub', { class: 'key-c' }, 'b')), key: 'ab' },
+      { head: m(['a'], ' − ', ['a'], sub('b')), key: 'perp' },
+    ], { onHover: hover });
 
     const ab1 = num(0), bb1 = num(0), ratio = num(0);
     const box14 = box('(6.14) the component of a along b',
@@ -140,19 +139,18 @@ export default defineFigure<State, Derived>({
 
     ctx.panel.append(
       styleElement(),
-      h('div', { class: 'row' }, mA.el, mB.el, mC.el, mP.el),
-      h('div', { class: 'vx-eqs' }, box14, boxLen),
+      h('div', { class: 'vx-eqs' }, box('the vectors', table.el), box14, boxLen),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, m('(', ['a'], ' − ', ['a'], h('sub', {}, 'b'), ') · ', ['b'], ' ='), pd.el, perpMark.el, h('span', { class: 'vx-hint' }, 'the rest is perpendicular to b')),
+        h('span', {}, t(m('(', ['a'], ' − ', ['a'], h('sub', {}, 'b'), ') · ', ['b'], ' = '), pd.el, ' ', perpMark.el), ' ', h('span', { class: 'vx-hint' }, 'the rest is perpendicular to b')),
         badge),
     );
 
     return {
       update(s, d) {
-        mA.update(s.a);
-        mB.update(s.b);
-        mC.update(d.comp);
-        mP.update(d.perp);
+        table.set(0, s.a);
+        table.set(1, s.b);
+        table.set(2, d.comp);
+        table.set(3, d.perp);
         ab1.set(fmt(d.ab));
         bb1.set(fmt(d.bb));
         ratio.set(fmt(d.ratio, 3));
@@ -173,13 +171,10 @@ export default defineFigure<State, Derived>({
           dirWhy.textContent = zero ? 'a · b = 0: a is perpendicular to b' : dir === 'along' ? 'a · b > 0: the shadow points the way b does' : 'a · b < 0: the shadow points back along the line';
           setBadge(zero ? 'vx-accent' : dir === 'along' ? 'vx-ok' : 'vx-warn');
         }
-        flip.textContent = d.canDouble ? 'Reverse and double b' : 'Reverse and halve b';
+        flip.textContent = d.canDouble ? 'b → −2b' : 'b → −b/2';
       },
       highlight(key) {
-        mA.highlight(key === 'a' ? 'a' : null);
-        mB.highlight(key === 'b' ? 'b' : null);
-        mC.highlight(key === 'ab' ? 'ab' : null);
-        mP.highlight(key === 'perp' ? 'perp' : null);
+        table.highlight(key);
       },
     };
   },
@@ -195,10 +190,10 @@ export default defineFigure<State, Derived>({
     const drop = new Segments(kit, 60, 'fg', 0.75);
     const corner = new Segments(kit, 2, 'fg', 1);
     const tri = new Fill(kit, 1, 'a', 0.12);
+    // One label under the shadow: its name and its signed length a · b / ‖b‖.
     const abLabel = kit.label(' ', 'c');
-    abLabel.el.replaceChildren(h('b', {}, 'a'), h('sub', {}, 'b'));
-    const lenLabel = new LiveLabel(kit, 'c');
-    lenLabel.label.el.style.font = 'italic 600 14px/1 Georgia, serif';
+    const lenText = liveText('');
+    abLabel.el.replaceChildren(h('b', {}, 'a'), h('sub', {}, 'b'), h('span', { style: 'font: 600 13px/1 system-ui, sans-serif; margin-left: 0.4em' }, lenText.el));
     scene.add(stage.group, line.object, tri.object, drop.object, corner.object, b.object, shadow.object, a.object);
 
     let last: { s: State; d: Derived } | null = null;
@@ -234,16 +229,12 @@ export default defineFigure<State, Derived>({
       drop.commit();
       corner.commit();
       tri.commit();
-      // Labels: a_b just past the shadow's tip; the signed length below the middle of the shadow (away from a).
+      // The label under the middle of the shadow, on the side away from a.
       const showShadow = d.compLen > 1e-6;
-      abLabel.visible = showShadow;
       const away = hasPerp ? scaleVector(unitize(d.perp), -1) : ([0, -1, 0] as Vec3);
-      if (showShadow) {
-        const u = unitize(P);
-        abLabel.world.set(P[0] + u[0] * 0.22 * k + away[0] * 0.12 * k, P[1] + u[1] * 0.22 * k + away[1] * 0.12 * k, P[2] + u[2] * 0.22 * k + away[2] * 0.12 * k);
-      }
-      lenLabel.set(`a·b/‖b‖ = ${fmt(d.signed)}`);
-      lenLabel.at([P[0] / 2 + away[0] * 0.3 * k, P[1] / 2 + away[1] * 0.3 * k, P[2] / 2 + away[2] * 0.3 * k], showShadow);
+      abLabel.visible = showShadow;
+      abLabel.world.set(P[0] / 2 + away[0] * 0.28 * k, P[1] / 2 + away[1] * 0.28 * k, P[2] / 2 + away[2] * 0.28 * k);
+      lenText.set(`length ${fmt(d.signed)}`);
     };
     stage.redraw = () => {
       if (last) draw(last.s, last.d);

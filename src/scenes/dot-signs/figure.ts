@@ -15,8 +15,7 @@ import {
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
 import { fmt, h } from '../../embed/dom.ts';
-import { MatrixView } from '../../embed/matrix-view.ts';
-import { box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from './panel-kit.ts';
+import { VectorTable, box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from './panel-kit.ts';
 import { Fill, LiveLabel, Segments, TOWARD_VIEWER, VectorStage, colors, placeArrow } from './vector-stage.ts';
 import { schema } from './state.ts';
 
@@ -49,8 +48,8 @@ interface Derived {
   /** A unit vector in the plane of a and b, ⟂ a, on b's side (for the wedge); null when a is zero. */
   w: Vec3 | null;
   aHat: Vec3 | null;
-  /** A unit vector ⟂ a and w (the normal of the a-b plane), turned toward the default camera. */
-  normal: Vec3;
+  /** Unit, ⟂ a: where the disc ⟂ a gets its label. */
+  rimDir: Vec3;
 }
 
 const DEG = 180 / Math.PI;
@@ -105,12 +104,15 @@ export default defineFigure<State, Derived>({
     }
     const lens = aLen * bLen;
     const agree = Math.abs((polar ?? 0) - d) <= 1e-9 * Math.max(1, lens);
-    let normal: Vec3 = [0, 0, 1];
-    if (aHat && w) {
-      const n = cross(aHat, w);
-      normal = dot(n, TOWARD_VIEWER) < 0 ? scaleVector(n, -1) : n;
+    // Where to label the disc ⟂ a: the rim point that looks farthest from the origin (⟂ a and ⟂ the view), on the side
+    // away from b.
+    let rimDir: Vec3 = [0, -1, 0];
+    if (aHat) {
+      const n = cross(aHat, TOWARD_VIEWER);
+      const dir = length(n) > 1e-6 ? unitize(n) : orthonormalFrame(aHat).t;
+      rimDir = dot(dir, s.b) > 0 || (dot(dir, s.b) === 0 && dir[1] > 0) ? scaleVector(dir, -1) : dir;
     }
-    return { aLen, bLen, dot: d, terms, theta, polar, cos, sign, lens, agree, exactZero, w, aHat, normal };
+    return { aLen, bLen, dot: d, terms, theta, polar, cos, sign, lens, agree, exactZero, w, aHat, rimDir };
   },
 
   describe(s, d) {
@@ -133,46 +135,40 @@ export default defineFigure<State, Derived>({
       const b = bAt(ctx.getState(), phi);
       if (b) ctx.setState({ b });
     };
-    const presets = h('span', { class: 'vx-group', role: 'group', 'aria-label': 'The chapter’s three cases' },
-      h('span', { class: 'vx-muted' }, 'Try:'),
-      button('Leaning together', 'a = (2, 1, 0), b = (1, 3, 0): a · b = 5', () => set([2, 1, 0], [1, 3, 0])),
-      button('Perpendicular', 'a = (2, 1, 0), b = (−1, 2, 0): a · b = −2 + 2 + 0 = 0', () => set([2, 1, 0], [-1, 2, 0])),
-      button('Leaning apart', 'a = (2, 1, 0), b = (−2, −1, 1): a · b = −5', () => set([2, 1, 0], [-2, -1, 1])),
+    const bAlong = button('along a', 'Turn b onto a’s direction (θ = 0°): a · b = ‖a‖ ‖b‖, the largest it can be', () => turn(0));
+    const bPerp = button('⟂ a', 'Turn b to 90° from a, keeping its length: a · b = 0', () => turn(Math.PI / 2));
+    const bOpp = button('against a', 'Turn b to point against a (θ = 180°): a · b = −‖a‖ ‖b‖, the most negative', () => turn(Math.PI));
+    ctx.controls.append(
+      h('span', { class: 'vx-group', role: 'group', 'aria-label': 'The chapter’s three cases' },
+        h('span', { class: 'vx-muted' }, 'Try:'),
+        button('Together', 'Leaning together: a = (2, 1, 0), b = (1, 3, 0), a · b = 5', () => set([2, 1, 0], [1, 3, 0])),
+        button('Perpendicular', 'Perpendicular: a = (2, 1, 0), b = (−1, 2, 0), a · b = −2 + 2 + 0 = 0', () => set([2, 1, 0], [-1, 2, 0])),
+        button('Apart', 'Leaning apart: a = (2, 1, 0), b = (−2, −1, 1), a · b = −5', () => set([2, 1, 0], [-2, -1, 1]))),
+      h('span', { class: 'vx-group', role: 'group', 'aria-label': 'Turn b, keeping its length' }, h('span', { class: 'vx-muted' }, 'Turn b:'), bAlong, bPerp, bOpp),
     );
-    const bAlong = button('b along a', 'Turn b onto a’s direction (θ = 0°): a · b = ‖a‖ ‖b‖, the largest', () => turn(0));
-    const bPerp = button('b ⟂ a', 'Turn b to 90° from a, keeping its length: a · b = 0', () => turn(Math.PI / 2));
-    const bOpp = button('b opposite a', 'Turn b to point against a (θ = 180°): a · b = −‖a‖ ‖b‖, the most negative', () => turn(Math.PI));
-    const actions = h('span', { class: 'vx-group', role: 'group', 'aria-label': 'Turn b' }, h('span', { class: 'vx-muted' }, 'Turn b:'), bAlong, bPerp, bOpp);
-    ctx.controls.append(presets, actions);
 
     const hover = (key: string | null) => ctx.highlight(key);
-    const mA = new MatrixView({ label: 'a', rows: 3, cols: 1, caption: m(['a', 'key-a'], ' ='), colKeys: ['a'], onHover: hover });
-    const mB = new MatrixView({ label: 'b', rows: 3, cols: 1, caption: m(['b', 'key-b'], ' ='), colKeys: ['b'], onHover: hover });
+    // (6.8) as a table: a and b side by side, matching components multiplied, then added.
+    const table = new VectorTable('a dot b, component by component', [
+      { head: m(['a', 'key-a']), key: 'a' },
+      { op: '×' },
+      { head: m(['b', 'key-b']), key: 'b' },
+      { op: '=' },
+      { head: m('a', h('sub', {}, 'i'), ' b', h('sub', {}, 'i')) },
+    ], { footLabel: m(['a'], ' · ', ['b'], ' ='), onHover: hover });
+    const box8 = box('(6.8) multiply matching components, add', table.el);
 
-    // (6.8) component by component.
-    const f = [0, 1, 2, 3, 4, 5].map(() => {
-      const n = num(2.3);
-      n.el.style.textAlign = 'center';
-      return n;
-    });
-    const sum8 = num(3);
-    const prod = (i: number, plus: boolean) => t(plus ? ' + ' : '', '(', f[2 * i].el, ')(', f[2 * i + 1].el, ')');
-    const box8 = box('(6.8) multiply matching components and add',
-      h('span', {}, t(m(['a'], ' · ', ['b'], ' = ')), prod(0, false), ' ', prod(1, true), ' ', prod(2, true)),
-      h('span', {}, m('= '), h('span', { class: 'vx-big' }, sum8.el)));
-    box8.classList.add('vx-wide');
-
-    // (6.12) lengths and the angle.
+    // (6.12) lengths and the angle, and (6.13) the angle itself.
     const la = num(0), lb = num(0), th12 = num(0), ab = num(0), cth = num(0), polar = num(0);
     const same = mark();
+    const cos13 = num(0), th13 = num(0);
     const box12 = box('(6.12) lengths times cos θ',
       h('span', {}, t(m('‖', ['a'], '‖ ‖', ['b'], '‖ cos θ = ')), ' ', t(la.el, ' × ', lb.el), ' ', t(' × cos ', th12.el)),
-      h('span', {}, t(m('= '), ab.el, ' × ', cth.el), ' ', t(m(' = '), h('span', { class: 'vx-big' }, polar.el), ' ', same.el), ' ', h('span', { class: 'vx-hint' }, 'same as (6.8)')));
+      h('span', {}, t(m('= '), ab.el, ' × ', cth.el), ' ', t(m(' = '), h('span', { class: 'vx-big' }, polar.el), ' ', same.el), ' ', h('span', { class: 'vx-hint' }, 'same as (6.8)')),
+      h('span', { class: 'vx-eqno' }, '(6.13) the angle'),
+      h('span', {}, t(m('θ = arccos(', ['a'], ' · ', ['b'], ' / ‖', ['a'], '‖ ‖', ['b'], '‖)')), ' ', t(m(' = arccos('), cos13.el, m(')')), ' ', t(m(' = '), h('span', { class: 'vx-big' }, th13.el))));
     box12.classList.add('vx-wide');
 
-    // (6.13) the angle, and the sign in words.
-    const cos13 = num(3), th13 = num(3.4);
-    const line13 = h('span', { class: 'vx-wrap' }, m('(6.13)  θ = arccos(', ['a'], ' · ', ['b'], ' / ‖', ['a'], '‖ ‖', ['b'], '‖) = arccos('), cos13.el, ') =', h('span', { class: 'vx-big' }, th13.el));
     const signRel = h('span', {});
     const signWord = h('span', { class: 'vx-word' });
     const signWhy = h('span', { class: 'vx-why' });
@@ -180,22 +176,14 @@ export default defineFigure<State, Derived>({
     const setBadge = classSetter(badge, 'vx-sign');
     let lastWord = '', lastWhy = '';
 
-    ctx.panel.append(
-      styleElement(),
-      h('div', { class: 'row' }, mA.el, mB.el, badge),
-      h('div', { class: 'vx-eqs' }, box8, box12),
-      h('div', { class: 'row' }, line13),
-    );
+    ctx.panel.append(styleElement(), h('div', { class: 'vx-eqs' }, box8, box12), h('div', { class: 'row' }, badge));
 
     return {
       update(s, d) {
-        mA.update(s.a);
-        mB.update(s.b);
-        for (let i = 0; i < 3; i++) {
-          f[2 * i].set(fmt(s.a[i]));
-          f[2 * i + 1].set(fmt(s.b[i]));
-        }
-        sum8.set(fmt(d.dot));
+        table.set(0, s.a);
+        table.set(2, s.b);
+        table.set(4, d.terms);
+        table.setFoot(fmt(d.dot));
         la.set(fmt(d.aLen));
         lb.set(fmt(d.bLen));
         ab.set(fmt(d.lens));
@@ -234,12 +222,10 @@ export default defineFigure<State, Derived>({
         }
         if (why !== lastWhy) signWhy.textContent = lastWhy = why;
         setBadge(`vx-${SIGN_COLOR[d.theta === null ? 'zero' : d.sign]}`);
-        const noA = d.aLen === 0;
-        bAlong.disabled = bPerp.disabled = bOpp.disabled = noA;
+        bAlong.disabled = bPerp.disabled = bOpp.disabled = d.aLen === 0;
       },
       highlight(key) {
-        mA.highlight(key === 'a' ? 'a' : null);
-        mB.highlight(key === 'b' ? 'b' : null);
+        table.highlight(key);
       },
     };
   },
@@ -318,9 +304,8 @@ export default defineFigure<State, Derived>({
           rim.seg(p0, p);
           p0 = p;
         }
-        // Its label on the rim, along the normal of the a-b plane, on the side facing the default view.
-        const nrm = d.normal;
-        rimLabel.at([R * nrm[0], R * nrm[1], R * nrm[2]], true);
+        const rd = d.rimDir;
+        rimLabel.at([R * rd[0] * 1.05, R * rd[1] * 1.05, R * rd[2] * 1.05], true);
       } else {
         thetaLabel.at([0, 0, 0], false);
         rimLabel.at([0, 0, 0], false);

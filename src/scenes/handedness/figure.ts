@@ -107,19 +107,15 @@ export default defineFigure<State, Derived>({
 
     const hover = (key: string | null) => ctx.highlight(key);
     const cap = liveText('');
-    const mM = new MatrixView({ label: 'M, columns x, y, z', rows: 4, cols: 4, caption: h('span', {}, 'M = ', cap.el, ' ='), colKeys: ['x', 'y', 'z', null], onHover: hover });
+    const mM = new MatrixView({ label: 'M, columns x, y, z', rows: 4, cols: 4, caption: h('span', {}, 'M = ', cap.el, ' ='), colKeys: ['x', 'y', 'z', null], onHover: hover, digits: 0, cellWidth: 2.2 });
     const det = liveText('cell');
-    det.el.style.minWidth = '1.4em';
     const detProduct = liveText('');
     const detWords = liveText('');
     detWords.el.style.color = 'var(--muted)';
     const hand = liveText('cell');
-    hand.el.style.minWidth = '3.4em';
     const handBadge = liveText('badge');
-    const xy = liveText('cell');
-    xy.el.style.minWidth = '5.6em';
-    const z = liveText('cell');
-    z.el.style.minWidth = '5.6em';
+    const xy = liveText('cell', '5.7em');
+    const z = liveText('cell', '5.7em');
     const xyMark = liveText('yes');
     const xyWords = liveText('');
     xyWords.el.style.color = 'var(--muted)';
@@ -129,15 +125,15 @@ export default defineFigure<State, Derived>({
       h('div', { class: 'row' },
         mM.el,
         h('div', { style: 'display: flex; flex-direction: column; gap: 0.3em' },
-          h('span', { class: 'check' }, h('span', { class: 'm' }, 'det M ='), detProduct.el, det.el, detWords.el),
-          h('span', { class: 'check' }, h('code', {}, 'handedness(M)'), ' =', hand.el),
+          h('span', { class: 'check' }, h('span', { class: 'm' }, 'det M'), ' = ', detProduct.el, ' ', det.el, ' ', detWords.el),
+          h('span', { class: 'check' }, h('code', {}, 'handedness(M)'), ' = ', hand.el),
           handBadge.el,
         ),
       ),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, h('span', {}, b('x'), ' × ', b('y'), ' ='), xy.el),
-        h('span', { class: 'check' }, h('span', {}, b('z'), ' ='), z.el),
-        h('span', { class: 'check' }, h('span', {}, b('x'), ' × ', b('y'), ' = ', b('z')), xyMark.el, xyWords.el),
+        h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' = ', xy.el),
+        h('span', { class: 'check' }, b('z'), ' = ', z.el),
+        h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' = ', b('z'), ' ', xyMark.el, ' ', xyWords.el),
       ),
       h('div', { class: 'row' }, rule.el),
     );

@@ -113,6 +113,16 @@ const NAMES: Record<Pair, { left: (string | [string])[]; right: (string | [strin
 };
 const flatText = (parts: (string | [string])[]) => parts.map((p) => (Array.isArray(p) ? p[0] : p)).join('');
 
+/** A check: its parts with one space between each (.check is inline text, not a flex row). */
+function check(...parts: (Node | string)[]): HTMLElement {
+  const el = h('span', { class: 'check' });
+  parts.forEach((p, i) => {
+    if (i) el.append(' ');
+    el.append(p);
+  });
+  return el;
+}
+
 export default defineFigure<State, Derived>({
   schema,
   angleField: 'theta',
@@ -190,7 +200,7 @@ export default defineFigure<State, Derived>({
     const sumDiff = liveText('cell');
     sumDiff.el.style.minWidth = '4.5em';
     const sumMark = liveText('yes');
-    const sumCheck = h('span', { class: 'check' }, 'max |left − ', math('R(θ + φ, ', ['z'], ')'), '| =', sumDiff.el, sumMark.el);
+    const sumCheck = check(h('span', {}, 'max |left − ', math('R(θ + φ, ', ['z'], ')'), '|'), '=', sumDiff.el, sumMark.el);
     // Where the tip of x ends on each side (y-x: two lines; z-z: the sum check, then one line).
     const endLeft = liveText('');
     const endRight = liveText('');
@@ -198,7 +208,7 @@ export default defineFigure<State, Derived>({
     for (const m of [mL, mR, mDiff, mSum]) Object.assign(m.el.style, { flexDirection: 'column', alignItems: 'flex-start', gap: '0.1em' });
     ctx.panel.append(
       h('div', { class: 'row', style: 'align-items: flex-end' }, mL.el, mR.el, mDiff.el, mSum.el),
-      h('div', { class: 'row' }, h('span', { class: 'check' }, 'max |left − right| =', maxDiff.el), verdict.el),
+      h('div', { class: 'row' }, check('max |left − right| =', maxDiff.el), verdict.el),
       h('div', { class: 'row' }, sumCheck, endLeft.el),
       h('div', { class: 'row' }, endRight.el),
     );

@@ -104,7 +104,10 @@ export default defineFigure<State, Derived>({
     };
     const style = h('style', {}, `.pv-group { margin: 0; } .pv-slider input { width: 7.5em; }
 @container fig (max-width: 559px) { .pv-slider input { width: 4.9em; } .pv-slider .readout { min-width: 2.9em; }
-  .pv-eq { gap: 0.3em 0.4em; } .pv-eq .matrix { --cell-w: 2.8em; } }`);
+  .pv-eq { gap: 0.3em 0.4em; } }
+/* Cells wide enough for "−4.00" in wide-digit fonts too (DejaVu Sans: 3.06 em). */
+.pv-eq .matrix, .pv-eq .matrix-heads { --cell-w: 3.6em; }
+@container fig (max-width: 559px) { .pv-eq .matrix, .pv-eq .matrix-heads { --cell-w: 3.36em; font-size: 0.68em; } }`);
     ctx.controls.append(
       style,
       h('span', { class: 'row pv-group' },
@@ -122,9 +125,8 @@ export default defineFigure<State, Derived>({
     const mT = new MatrixView({ label: 'T of a, b, c, 4 by 4', rows: 4, cols: 4, caption: 'T(a, b, c)', colKeys: [null, null, null, 'w'], onHover: hover });
     const mPV = new MatrixView({ label: 'P and V as columns', rows: 4, cols: 2, colKeys: ['P', 'V'], rowKeys: [null, null, null, 'w'], onHover: hover });
     const mTPV = new MatrixView({ label: 'T P and T V as columns', rows: 4, cols: 2, colKeys: ['TP', 'TV'], rowKeys: [null, null, null, 'w'], onHover: hover });
-    const pMoves = liveText('cell');
-    const vMoves = liveText('cell');
-    pMoves.el.style.minWidth = vMoves.el.style.minWidth = '9.4em';
+    const pMoves = liveText('cell', '11.4em');
+    const vMoves = liveText('cell', '11.4em');
     const tvMark = liveText('yes');
     const diffMark = liveText('yes');
     const m = (t: string) => h('span', { class: 'm' }, t);
@@ -132,11 +134,11 @@ export default defineFigure<State, Derived>({
       h('div', { class: 'row pv-eq' }, mT.el, mPV.el, h('span', { class: 'op' }, '='), mTPV.el,
         h('span', { style: 'color: var(--muted); font-size: 0.9em; max-width: 14em' }, 'T [x y z w]ᵀ = [x + aw, y + bw, z + cw, w]ᵀ: the offset arrives multiplied by w.'),
       ),
-      h('div', { class: 'row' }, h('span', { class: 'check' }, h('span', {}, m('P'), ' (', m('w'), ' = 1) moves by'), pMoves.el)),
-      h('div', { class: 'row' }, h('span', { class: 'check' }, h('span', {}, m('V'), ' (', m('w'), ' = 0) moves by'), vMoves.el)),
+      h('div', { class: 'row' }, h('span', { class: 'check', style: 'white-space: normal' }, m('P'), ' (', m('w'), ' = 1) moves ', pMoves.el)),
+      h('div', { class: 'row' }, h('span', { class: 'check', style: 'white-space: normal' }, m('V'), ' (', m('w'), ' = 0) moves ', vMoves.el)),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, m('TV = V'), tvMark.el),
-        h('span', { class: 'check', title: 'the difference of two points is a vector: the w’s cancel, 1 − 1 = 0' }, m('TP − P = [a b c 0]ᵀ'), diffMark.el),
+        h('span', { class: 'check' }, m('TV = V'), ' ', tvMark.el),
+        h('span', { class: 'check', title: 'the difference of two points is a vector: the w’s cancel, 1 − 1 = 0' }, m('TP − P = [a b c 0]ᵀ'), ' ', diffMark.el),
       ),
     );
 

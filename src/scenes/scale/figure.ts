@@ -181,7 +181,10 @@ export default defineFigure<State, Derived>({
     // Figure-local layout: sliders two to a row in the narrow side column.
     const style = h('style', {}, `.sc-group { margin: 0; } .sc-slider input { width: 7.5em; }
 @container fig (max-width: 559px) { .sc-slider input { width: 4.9em; } .sc-slider .readout { min-width: 2.9em; }
-  .sc-mats { gap: 0.3em 0.4em; } .sc-mats .matrix { --cell-w: 2.8em; } }`);
+  .sc-mats { gap: 0.3em 0.4em; } }
+/* Cells wide enough for "−9.00" in wide-digit fonts too (DejaVu Sans: 3.06 em); two matrices to a row when narrow. */
+.sc-mats .matrix, .sc-mats .matrix-heads { --cell-w: 3.6em; }
+@container fig (max-width: 559px) { .sc-mats .matrix, .sc-mats .matrix-heads { --cell-w: 3.36em; font-size: 0.68em; } }`);
     ctx.controls.append(
       style,
       group(sh.el, sv.el, sd.el, oa.el, ob.el, oc.el),
@@ -202,10 +205,8 @@ export default defineFigure<State, Derived>({
     const capST = liveText('');
     const mTS = new MatrixView({ label: 'T times S: scale, then translate', rows: 4, cols: 4, caption: capTS.el, rowKeys: rows, onHover: hover });
     const mST = new MatrixView({ label: 'S times T: translate, then scale', rows: 4, cols: 4, caption: capST.el, rowKeys: rows, onHover: hover });
-    const centre = liveText('cell');
-    centre.el.style.minWidth = '9.8em';
-    const det = liveText('cell');
-    det.el.style.minWidth = '2.6em';
+    const centre = liveText('cell', '11.4em');
+    const det = liveText('cell', '3.2em');
     const volume = liveText('badge');
     const same = liveText('yes');
     const sameText = liveText('');
@@ -213,10 +214,10 @@ export default defineFigure<State, Derived>({
     ctx.panel.append(
       h('div', { class: 'row sc-mats' }, mS.el, mT.el),
       h('div', { class: 'row sc-mats' }, mTS.el, mST.el),
-      h('div', { class: 'row' }, h('span', { class: 'check', title: 'where the centre of the sphere lands' }, h('span', { class: 'm' }, 'M'), ' [0 0 0 1]ᵀ =', centre.el)),
+      h('div', { class: 'row' }, h('span', { class: 'check', title: 'where the centre of the sphere lands' }, h('span', { class: 'm' }, 'M'), ' [0 0 0 1]ᵀ = ', centre.el)),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, h('span', { class: 'm' }, 'det S = h v d ='), det.el, volume.el),
-        h('span', { class: 'check' }, h('span', { class: 'm' }, 'T S = S T'), same.el, sameText.el),
+        h('span', { class: 'check' }, h('span', { class: 'm' }, 'det S = h v d'), ' = ', det.el, ' ', volume.el),
+        h('span', { class: 'check' }, h('span', { class: 'm' }, 'T S = S T'), ' ', same.el, ' ', sameText.el),
       ),
     );
 
@@ -243,6 +244,8 @@ export default defineFigure<State, Derived>({
           lastTs = ts;
           mTS.setDim(!ts);
           mST.setDim(ts);
+          mTS.el.classList.toggle('current', ts);
+          mST.el.classList.toggle('current', !ts);
           // The applied product is M; the other order stays in view, dimmed, for comparison.
           capTS.set(ts ? 'M = T S =' : 'T S =');
           capST.set(ts ? 'S T =' : 'M = S T =');

@@ -70,6 +70,16 @@ function path(out: Float64Array, from: Vec3, angle: number): void {
   }
 }
 
+/** A check: its parts with one space between each (.check is inline text, not a flex row). */
+function check(...parts: (Node | string)[]): HTMLElement {
+  const el = h('span', { class: 'check' });
+  parts.forEach((p, i) => {
+    if (i) el.append(' ');
+    el.append(p);
+  });
+  return el;
+}
+
 export default defineFigure<State, Derived>({
   schema,
   handles: [{ id: 'axis', field: 'axis', kind: 'sphere', label: 'Tip of the axis v', radius: 1, snapTo: [[1, 0, 0], [-1, 0, 0]] }],
@@ -166,7 +176,6 @@ export default defineFigure<State, Derived>({
     const sinText = liveText('cell');
     const phiText = liveText('cell');
     for (const t of [dText, phiText]) t.el.style.minWidth = '3.6em';
-    for (const t of [cosText, sinText]) t.el.style.minWidth = '8.2em';
     const planeMark = liveText('yes');
     const zMark = liveText('yes');
     const badge = liveText('badge');
@@ -179,14 +188,14 @@ export default defineFigure<State, Derived>({
     ctx.panel.append(
       h('div', { class: 'row' }, mM.el, h('span', { class: 'op' }, '·'), mV.el, h('span', { class: 'op' }, '='), mVxz.el, math('= ', sub('v', 'xz'))),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, math('d = √(y² + z²) ='), dText.el),
-        h('span', { class: 'check' }, math('cos ', phiX(), ' = z/d ='), cosText.el),
-        h('span', { class: 'check' }, math('sin ', phiX(), ' = y/d ='), sinText.el),
-        h('span', { class: 'check' }, math(phiX(), ' ='), phiText.el),
+        check(math('d = √(y² + z²) ='), dText.el),
+        check(math('cos ', phiX(), ' = z/d ='), cosText.el),
+        check(math('sin ', phiX(), ' = y/d ='), sinText.el),
+        check(math(phiX(), ' ='), phiText.el),
       ),
       h('div', { class: 'row' },
-        h('span', { class: 'check' }, math(sub('v', 'xz'), ' = (x, 0, d): in the xz-plane'), planeMark.el),
-        h('span', { class: 'check' }, math('R(', phiX(), ', ', ['x'], ') ', sub('v', 'yz'), ' = (0, 0, d): on the z-axis'), zMark.el),
+        check(math(sub('v', 'xz'), ' = (x, 0, d): in the xz-plane'), planeMark.el),
+        check(math('R(', phiX(), ', ', ['x'], ') ', sub('v', 'yz'), ' = (0, 0, d): on the z-axis'), zMark.el),
       ),
       h('div', { class: 'row' }, badge.el, sofar.el),
     );

@@ -1,0 +1,430 @@
+// `npm run bench:pages`: builds the site into a temporary folder, serves it (gzip, CSP, as tests/browser/server.ts
+// does), drives the system Chromium and prints ONE table against the budgets of issues #4 and #6:
+//   - JS, CSS and font bytes as sent (gzip) for the first screen (everything loaded before the first scroll) and in
+//     all (after scrolling through the whole chapter), plus the entry script and the HTML;
+//   - WebGL contexts created / lost over that scroll;
+//   - cumulative layout shift over that scroll;
+//   - dragging the `arbitrary-axis` handle on the chapter page, 300 real pointer moves: main-thread ms per move (CDP
+//     Performance.getMetrics TaskDuration delta ÷ 300, and its CPU time, ThreadTime ÷ 300), the median time of one
+//     pointermove's handlers (performance.now around its dispatch), and the longest task (PerformanceObserver longtask);
+//   - JS heap growth over 5,000 drag moves (CDP HeapProfiler.collectGarbage + Runtime.getHeapUsage, after the first
+//     500 and after 5,000);
+//   - Lighthouse 12 (performance, accessibility, best practices, SEO) with the desktop and the mobile (default) presets,
+//     each the median of 3 runs, on a Chromium launched here with a remote-debugging port.
+// Then how it was run (Node, Chromium, CPU and load, flags, date).
+//
+// Environment: BENCH_DIST=dir   use an existing build instead of building;
+//              BENCH_LH_RUNS=n  Lighthouse runs per preset (default 3; 0 skips Lighthouse);
+//              BENCH_STRICT=1   exit 1 when a budget is missed.
+import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { cpus, loadavg, tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import type { Browser, CDPSession, Page } from 'playwright-core';
+import { CHROMIUM_FLAGS, chromiumPath, launchChromium, scrollThrough } from '../browser/harness.ts';
+import { startStaticServer } from '../browser/server.ts';
+
+const ROOT = resolve(import.meta.dirname, '../..');
+const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
+const VIEWPORT = { width: 1280, height: 800 };
+const EXTRA_FLAGS = ['--enable-precise-memory-info'];
+const FIG = 'tg-figure[name="arbitrary-axis"]';
+const KB = 1024;
+const MB = 1024 * 1024;
+const started = new Date();
+const log = (...a: unknown[]) => console.error('[bench:pages]', ...a); // progress on stderr, the table on stdout
+
+interface Fig extends HTMLElement {
+  status: string;
+  state: { axis: [number, number, number] };
+  handlePosition(id: string): { x: number; y: number } | null;
+}
+
+// ── build and serve ─────────────────────────────────────────────────────────────────────────────────────────
+
+function build(): { dir: string; temporary: boolean } {
+  if (process.env.BENCH_DIST) return { dir: resolve(process.env.BENCH_DIST), temporary: false };
+  const dir = mkdtempSync(join(tmpdir(), 'tg-bench-pages-'));
+  const t0 = Date.now();
+  // --bypass-lock: Vite 8 refuses a second concurrent build of the project; ours writes to its own folder.
+  const run = spawnSync(process.execPath, [resolve(ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'error', '--bypass-lock', '--outDir', dir], { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
+  if (run.status !== 0) throw new Error(`vite build failed (exit ${run.status})`);
+  log(`built into ${dir} in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  return { dir, temporary: true };
+}
+
+// ── page instrumentation (installed before any page script) ─────────────────────────────────────────────────
+
+const INSTRUMENT = () => {
+  const w = window as unknown as { __gl: { created: number; lost: number }; __cls: number; __shifts: number };
+  w.__gl = { created: 0, lost: 0 };
+  w.__cls = 0;
+  w.__shifts = 0;
+  const original = HTMLCanvasElement.prototype.getContext;
+  const seen = new WeakSet<HTMLCanvasElement>();
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    if (ctx && /webgl/i.test(type) && !seen.has(this)) {
+      seen.add(this);
+      w.__gl.created++;
+      this.addEventListener('webglcontextlost', () => w.__gl.lost++);
+    }
+    return ctx;
+  } as typeof original;
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries() as (PerformanceEntry & { value: number; hadRecentInput: boolean })[]) {
+      if (e.hadRecentInput) continue;
+      w.__cls += e.value;
+      w.__shifts++;
+    }
+  }).observe({ type: 'layout-shift', buffered: true });
+};
+
+type Kind = 'js' | 'css' | 'font' | 'html' | 'image' | 'other';
+interface Loaded { url: string; kind: Kind; bytes: number }
+
+function kindOf(url: string, type: string): Kind {
+  if (type === 'script' || /\.m?js(\?|$)/.test(url)) return 'js';
+  if (type === 'stylesheet' || /\.css(\?|$)/.test(url)) return 'css';
+  if (type === 'font' || /\.(woff2?|ttf|otf)(\?|$)/.test(url)) return 'font';
+  if (type === 'document') return 'html';
+  if (type === 'image') return 'image';
+  return 'other';
+}
+
+const sum = (xs: Loaded[], k: Kind) => xs.filter((x) => x.kind === k).reduce((s, x) => s + x.bytes, 0);
+
+interface PageLoad {
+  first: Loaded[];
+  all: Loaded[];
+  gl: { created: number; lost: number };
+  cls: number;
+  shifts: number;
+  statuses: Record<string, string>;
+}
+
+/** Loads the chapter, records what the first screen fetched, scrolls through, records the rest, contexts and CLS. */
+async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  await context.addInitScript(INSTRUMENT);
+  const page = await context.newPage();
+  const loaded: Loaded[] = [];
+  page.on('response', (r) => {
+    const len = Number(r.headers()['content-length'] ?? NaN); // the server sends the gzip length for what it gzips
+    loaded.push({ url: r.url(), kind: kindOf(r.url(), r.request().resourceType()), bytes: Number.isFinite(len) ? len : 0 });
+  });
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForLoadState('networkidle');
+  await page.waitForTimeout(1500);
+  const first = [...loaded];
+  await scrollThrough(page, 250);
+  // Every figure, one by one, so each has loaded (a quick scroll can pass one by before it is near long enough).
+  const statuses: Record<string, string> = {};
+  for (const name of await page.evaluate(() => [...document.querySelectorAll('tg-figure')].map((f) => f.getAttribute('name')!))) {
+    const sel = `tg-figure[name="${name}"]`;
+    await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
+    await page.waitForFunction((s) => ['live', 'still', 'error'].includes((document.querySelector(s) as Fig).status), sel, { timeout: 60_000 }).catch(() => undefined);
+    statuses[name] = await page.evaluate((s) => (document.querySelector(s) as Fig).status, sel);
+  }
+  await page.waitForLoadState('networkidle');
+  const r = await page.evaluate(() => {
+    const w = window as unknown as { __gl: { created: number; lost: number }; __cls: number; __shifts: number };
+    return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts };
+  });
+  await context.close();
+  return { first, all: [...loaded], ...r, statuses };
+}
+
+// ── the drag ────────────────────────────────────────────────────────────────────────────────────────────────
+
+type Metrics = Record<'TaskDuration' | 'ThreadTime' | 'ScriptDuration' | 'LayoutDuration' | 'RecalcStyleDuration' | 'Timestamp', number>;
+async function metrics(cdp: CDPSession): Promise<Metrics> {
+  const { metrics: list } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
+  const get = (k: string) => list.find((m) => m.name === k)?.value ?? NaN;
+  return { TaskDuration: get('TaskDuration'), ThreadTime: get('ThreadTime'), ScriptDuration: get('ScriptDuration'), LayoutDuration: get('LayoutDuration'), RecalcStyleDuration: get('RecalcStyleDuration'), Timestamp: get('Timestamp') };
+}
+const pathPoint = (p: { x: number; y: number }, i: number): [number, number] => [p.x + 70 * Math.sin((2 * Math.PI * i) / 240), p.y + 45 * Math.sin((2 * Math.PI * i) / 170)];
+const frames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+interface Drag { taskMsPerMove: number; cpuMsPerMove: number; scriptMsPerMove: number; layoutMsPerMove: number; styleMsPerMove: number; wallMsPerMove: number; handlerMedian: number; handlerP95: number; moves: number; longest: number }
+interface Heap { after500: number; after5000: number; seconds: number }
+
+async function openFlagship(browser: Browser, url: string): Promise<{ page: Page; cdp: CDPSession; close(): Promise<void>; errors: string[] }> {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => (m.type() === 'error' ? errors.push(m.text()) : undefined));
+  await page.goto(url, { waitUntil: 'load' });
+  await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), FIG);
+  await page.waitForFunction((s) => (document.querySelector(s) as Fig | null)?.status === 'live', FIG, { timeout: 60_000 });
+  await page.waitForTimeout(1000);
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Performance.enable');
+  return { page, cdp, errors, close: () => context.close() };
+}
+
+/** 300 real pointer moves (page.mouse → CDP Input), each awaited, after 20 warm-up moves. */
+async function measureDrag(page: Page, cdp: CDPSession): Promise<Drag> {
+  const p = (await page.evaluate((s) => (document.querySelector(s) as Fig).handlePosition('axis'), FIG))!;
+  if (!p) throw new Error('arbitrary-axis: no handle position (is the 3-D view live?)');
+  await page.evaluate(() => {
+    const g = window as unknown as { __longest: number; __moves: number[]; __t0: number };
+    g.__longest = 0;
+    g.__moves = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) g.__longest = Math.max(g.__longest, e.duration);
+    }).observe({ type: 'longtask' });
+    addEventListener('pointermove', () => (g.__t0 = performance.now()), true);
+    addEventListener('pointermove', () => g.__moves.push(performance.now() - g.__t0));
+  });
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) await page.mouse.move(...pathPoint(p, i));
+  await frames(page);
+  await page.evaluate(() => {
+    const g = window as unknown as { __longest: number; __moves: number[] };
+    g.__longest = 0;
+    g.__moves = [];
+  });
+  const a = await metrics(cdp);
+  for (let i = 21; i <= 320; i++) await page.mouse.move(...pathPoint(p, i));
+  await frames(page);
+  const b = await metrics(cdp);
+  await page.mouse.up();
+  const m = await page.evaluate(() => {
+    const g = window as unknown as { __longest: number; __moves: number[] };
+    const s = [...g.__moves].sort((x, y) => x - y);
+    return { longest: g.__longest, n: s.length, median: s[Math.floor(s.length / 2)] ?? NaN, p95: s[Math.floor(s.length * 0.95)] ?? NaN };
+  });
+  const per = (k: keyof Metrics) => ((b[k] - a[k]) * 1000) / 300;
+  return { taskMsPerMove: per('TaskDuration'), cpuMsPerMove: per('ThreadTime'), scriptMsPerMove: per('ScriptDuration'), layoutMsPerMove: per('LayoutDuration'), styleMsPerMove: per('RecalcStyleDuration'), wallMsPerMove: per('Timestamp'), handlerMedian: m.median, handlerP95: m.p95, moves: m.n, longest: m.longest };
+}
+
+async function heapAfterGc(cdp: CDPSession): Promise<number> {
+  await cdp.send('HeapProfiler.collectGarbage');
+  await cdp.send('HeapProfiler.collectGarbage');
+  return ((await cdp.send('Runtime.getHeapUsage')) as { usedSize: number }).usedSize;
+}
+
+/**
+ * 5,000 drag moves: a real press on the handle, every 50th move a real page.mouse.move, the others pointermove events
+ * with the same pointer id dispatched on the captured handle (the same handlers run, without waiting for a software-GL
+ * frame per move; a frame is drawn every 50 moves).
+ */
+async function measureHeap(page: Page, cdp: CDPSession): Promise<Heap> {
+  const p = (await page.evaluate((s) => (document.querySelector(s) as Fig).handlePosition('axis'), FIG))!;
+  await page.evaluate(() => addEventListener('pointerdown', (e) => ((window as unknown as { __pid: number }).__pid = e.pointerId), { capture: true, once: true }));
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  let after500 = 0;
+  const t0 = Date.now();
+  for (let start = 1; start <= 5000; start += 250) {
+    const dragging = await page.evaluate(
+      async ([sel, from, px, py]) => {
+        const handle = document.querySelector(sel)!.shadowRoot!.querySelector('.handle') as HTMLElement;
+        const pointerId = (window as unknown as { __pid: number }).__pid;
+        for (let i = from; i < from + 250; i++) {
+          if (i % 50 === 0) {
+            await new Promise((done) => requestAnimationFrame(() => done(null)));
+            continue;
+          }
+          const x = px + 70 * Math.sin((2 * Math.PI * i) / 240);
+          const y = py + 45 * Math.sin((2 * Math.PI * i) / 170);
+          handle.dispatchEvent(new PointerEvent('pointermove', { pointerId, pointerType: 'mouse', isPrimary: true, buttons: 1, clientX: x, clientY: y, bubbles: true, composed: true, cancelable: true }));
+        }
+        return handle.classList.contains('dragging');
+      },
+      [FIG, start, p.x, p.y] as const,
+    );
+    if (!dragging) throw new Error(`the drag stopped at move ${start}`);
+    for (let i = start; i < start + 250; i++) if (i % 50 === 0) await page.mouse.move(...pathPoint(p, i));
+    if (start + 249 === 500) after500 = await heapAfterGc(cdp);
+  }
+  await frames(page);
+  const after5000 = await heapAfterGc(cdp);
+  await page.mouse.up();
+  return { after500, after5000, seconds: (Date.now() - t0) / 1000 };
+}
+
+// ── Lighthouse ──────────────────────────────────────────────────────────────────────────────────────────────
+
+const CATEGORIES = ['performance', 'accessibility', 'best-practices', 'seo'] as const;
+type Category = (typeof CATEGORIES)[number];
+interface LhRun { scores: Record<Category, number | null>; fcp: number; lcp: number; tbt: number; cls: number; si: number; misses: string[]; warnings: string[] }
+
+async function launchForLighthouse(): Promise<{ port: number; proc: ChildProcess; profile: string }> {
+  const profile = mkdtempSync(join(tmpdir(), 'tg-bench-lh-'));
+  const proc = spawn(chromiumPath(), ['--headless=new', '--remote-debugging-port=0', `--user-data-dir=${profile}`, ...CHROMIUM_FLAGS, 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'] });
+  const port = await new Promise<number>((ok, fail) => {
+    let buf = '';
+    const timer = setTimeout(() => fail(new Error(`Chromium printed no DevTools port: ${buf.slice(0, 400)}`)), 30_000);
+    proc.stderr!.on('data', (d: Buffer) => {
+      buf += d.toString();
+      const m = /DevTools listening on ws:\/\/[^:]+:(\d+)\//.exec(buf);
+      if (m) {
+        clearTimeout(timer);
+        ok(Number(m[1]));
+      }
+    });
+    proc.once('exit', (code) => fail(new Error(`Chromium exited (${code}) before listening: ${buf.slice(0, 400)}`)));
+  });
+  return { port, proc, profile };
+}
+
+async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: number): Promise<LhRun[]> {
+  const { default: lighthouse } = await import('lighthouse');
+  const config = preset === 'desktop' ? (await import('lighthouse/core/config/desktop-config.js')).default : undefined;
+  const out: LhRun[] = [];
+  for (let i = 0; i < runs; i++) {
+    const chrome = await launchForLighthouse(); // a fresh browser per run: no warm caches or leftover state
+    try {
+      const t0 = Date.now();
+      const result = await lighthouse(url, { port: chrome.port, output: 'json', logLevel: 'error', onlyCategories: [...CATEGORIES] }, config);
+      const lhr = result!.lhr;
+      const num = (id: string) => Number(lhr.audits[id]?.numericValue ?? NaN);
+      const misses: string[] = [];
+      for (const c of CATEGORIES) {
+        for (const ref of lhr.categories[c]?.auditRefs ?? []) {
+          const a = lhr.audits[ref.id];
+          if (a && ref.weight > 0 && a.score !== null && a.score < 1) misses.push(`${c}: ${ref.id} ${a.score}${a.displayValue ? ` (${a.displayValue})` : ''}`);
+          if (a && ref.weight > 0 && a.scoreDisplayMode === 'error') misses.push(`${c}: ${ref.id} ERROR ${a.errorMessage ?? ''}`.slice(0, 200));
+        }
+      }
+      out.push({
+        scores: Object.fromEntries(CATEGORIES.map((c) => [c, lhr.categories[c]?.score ?? null])) as Record<Category, number | null>,
+        fcp: num('first-contentful-paint'),
+        lcp: num('largest-contentful-paint'),
+        tbt: num('total-blocking-time'),
+        cls: num('cumulative-layout-shift'),
+        si: num('speed-index'),
+        misses,
+        warnings: (lhr.runWarnings ?? []).map(String),
+      });
+      log(`lighthouse ${preset} ${i + 1}/${runs} in ${((Date.now() - t0) / 1000).toFixed(0)} s: ${CATEGORIES.map((c) => `${c} ${fmtScore(out.at(-1)!.scores[c])}`).join(', ')}`);
+    } finally {
+      chrome.proc.kill();
+      await new Promise((r) => setTimeout(r, 500));
+      rmSync(chrome.profile, { recursive: true, force: true });
+    }
+  }
+  return out;
+}
+
+// ── printing ────────────────────────────────────────────────────────────────────────────────────────────────
+
+const median = (xs: number[]) => {
+  const s = xs.filter((x) => Number.isFinite(x)).sort((a, b) => a - b);
+  if (!s.length) return NaN;
+  return s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2;
+};
+const fmtScore = (x: number | null | undefined) => (x === null || x === undefined || !Number.isFinite(x) ? 'n/a' : String(Math.round(x * 100)));
+const kb = (b: number) => `${(b / KB).toFixed(1)} KB`;
+
+interface Row { metric: string; value: string; budget: string; ok: boolean | null }
+
+function table(rows: Row[]): string {
+  const head = ['metric', 'measured', 'budget', ''];
+  const cells = rows.map((r) => [r.metric, r.value, r.budget, r.ok === null ? '' : r.ok ? '✓' : '✗']);
+  const widths = head.map((h, i) => Math.max(h.length, ...cells.map((c) => c[i]!.length)));
+  const line = (c: string[]) => `| ${c.map((x, i) => x.padEnd(widths[i]!)).join(' | ')} |`;
+  return [line(head), `|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`, ...cells.map(line)].join('\n');
+}
+
+function entryScriptBytes(dir: string): number {
+  // index.html's module script and its modulepreloads: the entry as shipped (gzip, as the server sends it).
+  const html = readFileSync(resolve(dir, 'index.html'), 'utf8');
+  const files = [...html.matchAll(/<(?:script type="module"[^>]*src|link rel="modulepreload"[^>]*href)="\.\/([^"]+\.js)"/g)].map((m) => m[1]!);
+  return files.reduce((s, f) => s + gzipSync(readFileSync(resolve(dir, f))).length, 0);
+}
+
+// ── main ────────────────────────────────────────────────────────────────────────────────────────────────────
+
+async function main(): Promise<void> {
+  const { dir, temporary } = build();
+  const server = await startStaticServer({ dir });
+  const url = server.url;
+  const browser = await launchChromium({ args: EXTRA_FLAGS });
+  const chromiumVersion = browser.version();
+  const rows: Row[] = [];
+  const notes: string[] = [];
+  let failed = false;
+  const add = (metric: string, value: string, budget: string, ok: boolean | null) => {
+    rows.push({ metric, value, budget, ok });
+    if (ok === false) failed = true;
+  };
+  try {
+    log('loading the chapter and scrolling through it…');
+    const load = await loadAndScroll(browser, url);
+    const entry = entryScriptBytes(dir);
+    add('entry script (module + modulepreloads), gzip', kb(entry), '≤ 60 KB', entry <= 60 * KB);
+    add('JS, first screen, gzip', kb(sum(load.first, 'js')), '', null);
+    add('JS, all (after a full scroll), gzip', kb(sum(load.all, 'js')), '≤ 250 KB', sum(load.all, 'js') <= 250 * KB);
+    add('CSS, first screen / all, gzip', `${kb(sum(load.first, 'css'))} / ${kb(sum(load.all, 'css'))}`, '', null);
+    add('fonts, first screen / all', `${kb(sum(load.first, 'font'))} / ${kb(sum(load.all, 'font'))} (${load.first.filter((x) => x.kind === 'font').length} / ${load.all.filter((x) => x.kind === 'font').length} files)`, '', null);
+    add('HTML, gzip', kb(sum(load.first, 'html')), '', null);
+    add('images (stills), first screen / all', `${kb(sum(load.first, 'image'))} / ${kb(sum(load.all, 'image'))}`, '', null);
+    add('WebGL contexts created / lost (full scroll)', `${load.gl.created} / ${load.gl.lost}`, '1 / 0', load.gl.created === 1 && load.gl.lost === 0);
+    add('cumulative layout shift (full scroll)', `${load.cls.toFixed(4)} (${load.shifts} shifts)`, '0.00', Number(load.cls.toFixed(2)) === 0);
+    notes.push(`figures after the scroll: ${Object.entries(load.statuses).map(([k, v]) => `${k} ${v}`).join(', ')}`);
+
+    log('dragging the arbitrary-axis handle (300 moves)…');
+    const f = await openFlagship(browser, url);
+    const drag = await measureDrag(f.page, f.cdp);
+    add('drag: main-thread ms per pointermove (TaskDuration ÷ 300)', drag.taskMsPerMove.toFixed(2), '≤ 2 ms', drag.taskMsPerMove <= 2);
+    add('drag: pointermove handlers, median (p95) ms', `${drag.handlerMedian.toFixed(2)} (${drag.handlerP95.toFixed(2)})`, '≤ 2 ms', drag.handlerMedian <= 2);
+    add('drag: main-thread CPU ms per move (ThreadTime ÷ 300)', drag.cpuMsPerMove.toFixed(2), '', null);
+    add('drag: script / layout / style ms per move', `${drag.scriptMsPerMove.toFixed(2)} / ${drag.layoutMsPerMove.toFixed(2)} / ${drag.styleMsPerMove.toFixed(2)}`, '', null);
+    add('drag: wall ms per awaited move (frame-bound)', drag.wallMsPerMove.toFixed(0), '', null);
+    add('drag: longest task', `${drag.longest.toFixed(0)} ms`, '≤ 50 ms', drag.longest <= 50);
+
+    log('5,000 drag moves for the heap…');
+    const heap = await measureHeap(f.page, f.cdp);
+    const growth = heap.after5000 - heap.after500;
+    add('JS heap growth, 500 → 5,000 drag moves', `${(growth / MB).toFixed(3)} MB (${(heap.after500 / MB).toFixed(2)} → ${(heap.after5000 / MB).toFixed(2)} MB)`, '≤ 2 MB', Math.abs(growth) <= 2 * MB);
+    if (f.errors.length) notes.push(`page errors during the drag: ${f.errors.slice(0, 3).join(' | ')}`);
+    await f.close();
+  } finally {
+    await browser.close();
+  }
+
+  if (LH_RUNS > 0) {
+    for (const preset of ['desktop', 'mobile'] as const) {
+      log(`lighthouse, ${preset}, ${LH_RUNS} run(s)…`);
+      const runs = await lighthouseRuns(url, preset, LH_RUNS);
+      const med = Object.fromEntries(CATEGORIES.map((c) => [c, median(runs.map((r) => r.scores[c] ?? NaN))])) as Record<Category, number>;
+      const want = (c: Category) => (preset === 'mobile' && c === 'performance' ? 0.95 : 1);
+      for (const c of CATEGORIES) {
+        const budget = preset === 'mobile' && c !== 'performance' ? '' : `${preset === 'mobile' ? '≥ 95' : '100'}`;
+        add(`Lighthouse ${preset}: ${c} (median of ${runs.length})`, `${fmtScore(med[c])}  [${runs.map((r) => fmtScore(r.scores[c])).join(', ')}]`, budget, budget ? med[c] >= want(c) : null);
+      }
+      add(`Lighthouse ${preset}: FCP / LCP / TBT / SI (median)`, `${(median(runs.map((r) => r.fcp)) / 1000).toFixed(1)} s / ${(median(runs.map((r) => r.lcp)) / 1000).toFixed(1)} s / ${median(runs.map((r) => r.tbt)).toFixed(0)} ms / ${(median(runs.map((r) => r.si)) / 1000).toFixed(1)} s`, '', null);
+      const misses = [...new Set(runs.flatMap((r) => r.misses))];
+      if (misses.length) notes.push(`Lighthouse ${preset}, audits below 1 in some run: ${misses.join('; ')}`);
+      const warnings = [...new Set(runs.flatMap((r) => r.warnings))];
+      if (warnings.length) notes.push(`Lighthouse ${preset} warnings: ${warnings.join(' | ').slice(0, 600)}`);
+    }
+  }
+  await server.close();
+  if (temporary) rmSync(dir, { recursive: true, force: true });
+
+  const lhVersion = JSON.parse(readFileSync(resolve(ROOT, 'node_modules/lighthouse/package.json'), 'utf8')).version as string;
+  console.log(table(rows));
+  console.log('');
+  for (const n of notes) console.log(`- ${n}`);
+  console.log('');
+  console.log('How it was run:');
+  console.log(`- date: ${started.toISOString()} (took ${((Date.now() - started.getTime()) / 60000).toFixed(1)} min)`);
+  console.log(`- node ${process.version}; Chromium ${chromiumVersion} at ${chromiumPath()}, headless; playwright-core; Lighthouse ${lhVersion}`);
+  console.log(`- CPU: ${cpus()[0]?.model ?? '?'} × ${cpus().length}; load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} (at the end)`);
+  console.log(`- Chromium flags: ${[...CHROMIUM_FLAGS, ...EXTRA_FLAGS].join(' ')} (Lighthouse: --headless=new --remote-debugging-port=0 plus the same, without --enable-precise-memory-info)`);
+  console.log(`- viewport ${VIEWPORT.width}×${VIEWPORT.height} at scale 1; site built by vite build (production), served by tests/browser/server.ts (gzip, CSP)`);
+  console.log(`- Lighthouse presets: desktop = lighthouse/core/config/desktop-config.js, mobile = the default config (simulated throttling); ${LH_RUNS} run(s) each, a fresh Chromium per run`);
+  if (failed && process.env.BENCH_STRICT === '1') process.exitCode = 1;
+}
+
+main().catch((error: unknown) => {
+  console.error(error);
+  process.exit(1);
+});
