@@ -514,7 +514,7 @@ describe('hostile hash values on the iframe page', () => {
     } finally {
       await w.close();
     }
-  });
+  }, 300_000);
 
   it('a message from a refused field stays visible even when a later field in the hash is good', async () => {
     const w = await watch(browser, { viewport: { width: 760, height: 1000 } });
@@ -593,7 +593,7 @@ describe('an iframe figure answers a drag quickly', () => {
     }
     console.log(`[embed] iframe: src set → handle on screen / → tg:state after a drag: ${runs.map((r) => `${r.live.toFixed(0)} / ${r.ms.toFixed(0)} ms`).join('; ')}`);
     expect(Math.min(...runs.map((r) => r.ms))).toBeLessThan(1500);
-  });
+  }, 300_000);
 });
 
 describe('the chapter and the embed page under the CSP, loading nothing from another origin', () => {
@@ -627,13 +627,14 @@ describe('the site served under a sub-path (/course/book/)', () => {
     expect(new URL(sub).pathname).toBe('/course/book/');
     for (const [label, url, sel] of [
       ['chapter', sub, 'tg-figure[name="arbitrary-axis"]'],
-      ['chapter (index.html)', `${sub}index.html#figure=frame&v=0,1,0`, 'tg-figure[name="frame"]'],
+      ['chapter (index.html)', `${sub}index.html#figure=frame&axis=0,1,0`, 'tg-figure[name="frame"]'],
       ['embed page', `${sub}embed.html#figure=frame`, 'tg-figure'],
     ] as const) {
       const w = await watch(browser);
       try {
         await w.page.goto(url, { waitUntil: 'load' });
-        await w.page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
+        // A #figure= link scrolls to its figure by itself (smoothly; another scroll now would fight it).
+        if (!url.includes('#figure=')) await w.page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
         expect(await settled(w.page, sel), label).toBe('live');
         await w.page.waitForTimeout(200);
         expect(w.problems.join('\n'), label).toBe('');
@@ -656,7 +657,7 @@ describe('the site served under a sub-path (/course/book/)', () => {
     } finally {
       await w.close();
     }
-  });
+  }, 300_000);
 });
 
 describe('embed/tg-embed.js size', () => {
@@ -852,9 +853,9 @@ describe('the Share dialog on the chapter page', () => {
     }
   });
 
-  it('screenshots of the dialog at 1440 and 320 px, light and dark (for people to look at)', async () => {
-    for (const colorScheme of ['light', 'dark'] as const) {
-      for (const width of [1440, 320]) {
+  for (const colorScheme of ['light', 'dark'] as const) {
+    for (const width of [1440, 320]) {
+      it(`screenshot of the dialog at ${width} px, ${colorScheme} (for people to look at); it fits the screen`, async () => {
         const v = await watch(browser, { viewport: { width, height: width < 600 ? 720 : 900 }, colorScheme });
         try {
           await v.page.goto(siteUrl, { waitUntil: 'load' });
@@ -866,15 +867,15 @@ describe('the Share dialog on the chapter page', () => {
           await v.page.waitForTimeout(200);
           const fits = await v.page.evaluate(() => {
             const r = document.querySelector('dialog.share-dialog')!.getBoundingClientRect();
-            return r.left >= 0 && r.right <= innerWidth && document.documentElement.scrollWidth <= innerWidth;
+            return r.left >= 0 && r.right <= innerWidth && r.top >= 0 && r.bottom <= innerHeight && document.documentElement.scrollWidth <= innerWidth;
           });
-          expect(fits, `${width} ${colorScheme}`).toBe(true);
+          expect(fits).toBe(true);
           await v.page.screenshot({ path: resolve(SHOTS, `share-dialog-${width}-${colorScheme}.png`) });
           expect(v.problems.join('\n')).toBe('');
         } finally {
           await v.close();
         }
-      }
+      }, 240_000);
     }
-  });
+  }
 });

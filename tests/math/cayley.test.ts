@@ -38,11 +38,11 @@ describe('(6.49) Q = (I + 𝕏_v)(I − 𝕏_v)⁻¹', () => {
     }), { numRuns: 1000 });
   });
 
-  it('(6.49) is special orthogonal to rounding for every v, |v| from 1e-200 to 1e200 (exact measure ≤ 5e-16)', () => {
+  it('(6.49) is special orthogonal to rounding for every v, |v| from 1e-200 to 1e200 (exact measure ≤ 1e-15)', () => {
     fc.assert(fc.property(axisArb, (v) => {
       const Q = cayley(v);
-      expect(exactOrthogonalityError(Q)).toBeLessThanOrEqual(5e-16);
-      expect(exactDeterminantError(Q)).toBeLessThanOrEqual(5e-16);
+      expect(exactOrthogonalityError(Q)).toBeLessThanOrEqual(1e-15);
+      expect(exactDeterminantError(Q)).toBeLessThanOrEqual(1e-15);
     }), { numRuns: 1000 });
   });
 

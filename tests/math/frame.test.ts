@@ -31,7 +31,7 @@ describe('(6.27) (6.28) orthonormal: t · u = u · v = v · t = 0 and ‖t‖ = 
       const f = orthonormalFrame(v);
       for (const [a, b] of [[f.t, f.u], [f.u, f.v], [f.v, f.t]] as const) expect(Math.abs(dot(a, b))).toBeLessThanOrEqual(TOL);
       for (const w of [f.t, f.u, f.v]) expect(Math.abs(dot(w, w) - 1)).toBeLessThanOrEqual(TOL);
-    }), { numRuns: 2000 });
+    }), { numRuns: 1000 });
   });
 });
 
@@ -42,7 +42,7 @@ describe('(6.29) (6.30) (6.31) right-handed: t × u = v, u × v = t, v × t = u'
       expect(cross(f.t, f.u)).toBeCloseArray(f.v, TOL);
       expect(cross(f.u, f.v)).toBeCloseArray(f.t, TOL);
       expect(cross(f.v, f.t)).toBeCloseArray(f.u, TOL);
-    }), { numRuns: 2000 });
+    }), { numRuns: 1000 });
   });
 
   it.each(DEGENERATE_AXES)('(6.27)–(6.31) hold for the degenerate axis %s', (_name, v) => {

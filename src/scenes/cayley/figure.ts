@@ -256,7 +256,7 @@ export default defineFigure<State, Derived>({
       h('div', { class: 'row', style: 'border-top: 1px dashed var(--border); padding-top: 0.3em' },
         styled(muted, 'printed (6.51):', math('(I + Q)(I − Q)⁻¹')),
         styled(muted, 'needs', math('det(I − Q) ='), detBook.el),
-        h('span', { class: 'no' }, '✗ never invertible'),
+        check(h('span', { class: 'no' }, '✗ never invertible')),
       ),
       h('div', { class: 'row' },
         check('corrected (6.51):', math('(Q − I)(Q + I)⁻¹')),

@@ -139,7 +139,7 @@ export default defineFigure<State, Derived>({
 
     ctx.panel.append(
       styleElement(),
-      h('div', { class: 'vx-eqs' }, box('the vectors', table.el), box14, boxLen),
+      h('div', { class: 'vx-eqs' }, box('the vectors', table.el), h('div', { class: 'vx-col' }, box14, boxLen)),
       h('div', { class: 'row' },
         h('span', {}, t(m('(', ['a'], ' − ', ['a'], h('sub', {}, 'b'), ') · ', ['b'], ' = '), pd.el, ' ', perpMark.el), ' ', h('span', { class: 'vx-hint' }, 'the rest is perpendicular to b')),
         badge),

@@ -156,7 +156,7 @@ export default defineFigure<State, Derived>({
       { op: '=' },
       { head: m('a', h('sub', {}, 'i'), ' b', h('sub', {}, 'i')) },
     ], { footLabel: m(['a'], ' · ', ['b'], ' ='), onHover: hover });
-    const box8 = box('(6.8) multiply matching components, add', table.el);
+    const box8 = box('(6.8) multiply, then add', table.el);
 
     // (6.12) lengths and the angle, and (6.13) the angle itself.
     const la = num(0), lb = num(0), th12 = num(0), ab = num(0), cth = num(0), polar = num(0);

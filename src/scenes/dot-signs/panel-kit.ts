@@ -7,7 +7,9 @@ const CSS = `
 .vx-eqs { display: flex; flex-wrap: wrap; gap: 0.45rem; align-items: stretch; margin: 0.3rem 0; }
 .vx-box { border: 1px solid var(--border); border-radius: 6px; padding: 0.3em 0.6em; display: flex; flex-direction: column;
   justify-content: center; gap: 0.15em; min-width: 0; }
-.vx-box.vx-wide { flex: 1 1 17em; }
+.vx-box.vx-wide { flex: 1 1 13em; }
+.vx-col { display: flex; flex-direction: column; gap: 0.45rem; flex: 1 1 16em; min-width: 0; }
+.vx-col > .vx-box { flex: 0 0 auto; }
 .vx-t { white-space: nowrap; }
 .vx-eqno { color: var(--muted); font-size: 0.78em; letter-spacing: 0.01em; }
 .vx-line { font-variant-numeric: tabular-nums; }
@@ -33,9 +35,6 @@ const CSS = `
 .vx-table .vx-foot { border-top: 1.5px solid var(--fg); padding-top: 0.1em; font-weight: 700; }
 .vx-table .vx-footl { text-align: end; padding-top: 0.1em; }
 .vx-table .lit { background: color-mix(in srgb, var(--highlight) 45%, transparent); }
-@container fig (max-width: 559px) {
-  .vx-box.vx-wide { flex-basis: 100%; }
-}
 `;
 
 export function styleElement(): HTMLStyleElement {

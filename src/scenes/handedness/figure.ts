@@ -110,8 +110,6 @@ export default defineFigure<State, Derived>({
     const mM = new MatrixView({ label: 'M, columns x, y, z', rows: 4, cols: 4, caption: h('span', {}, 'M = ', cap.el, ' ='), colKeys: ['x', 'y', 'z', null], onHover: hover, digits: 0, cellWidth: 2.2 });
     const det = liveText('cell');
     const detProduct = liveText('');
-    const detWords = liveText('');
-    detWords.el.style.color = 'var(--muted)';
     const hand = liveText('cell');
     const handBadge = liveText('badge');
     const xy = liveText('cell', '5.7em');
@@ -124,17 +122,14 @@ export default defineFigure<State, Derived>({
     ctx.panel.append(
       h('div', { class: 'row' },
         mM.el,
-        h('div', { style: 'display: flex; flex-direction: column; gap: 0.3em' },
-          h('span', { class: 'check' }, h('span', { class: 'm' }, 'det M'), ' = ', detProduct.el, ' ', det.el, ' ', detWords.el),
+        h('div', { style: 'display: flex; flex-direction: column; gap: 2px' },
+          h('span', { class: 'check', title: 'the product of the diagonal; −1 means a mirror' }, h('span', { class: 'm' }, 'det M'), ' = ', detProduct.el, ' ', det.el),
           h('span', { class: 'check' }, h('code', {}, 'handedness(M)'), ' = ', hand.el),
-          handBadge.el,
+          h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' = ', xy.el),
+          h('span', { class: 'check' }, b('z'), ' = ', z.el),
         ),
       ),
-      h('div', { class: 'row' },
-        h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' = ', xy.el),
-        h('span', { class: 'check' }, b('z'), ' = ', z.el),
-        h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' = ', b('z'), ' ', xyMark.el, ' ', xyWords.el),
-      ),
+      h('div', { class: 'row' }, h('span', { class: 'check' }, b('x'), ' × ', b('y'), ' = ', b('z'), ' ', xyMark.el, ' ', xyWords.el), handBadge.el),
       h('div', { class: 'row' }, rule.el),
     );
 
@@ -145,7 +140,6 @@ export default defineFigure<State, Derived>({
         mM.update(d.M);
         detProduct.set(`${d.signs.map((c) => (c < 0 ? '(−1)' : '1')).join(' · ')} =`);
         det.set(fmt(d.det, 0));
-        detWords.set(d.det < 0 ? 'a mirror' : 'no mirror');
         hand.set(`'${d.hand}'`);
         const w = words(d);
         handBadge.set(d.hand === 'right' ? `right-handed: z ${w.z}` : `left-handed: z ${w.z}`);
@@ -154,7 +148,7 @@ export default defineFigure<State, Derived>({
         z.set(fmtInt(d.z));
         xyMark.set(d.xyIsZ ? '✓' : '✗');
         xyMark.el.className = d.xyIsZ ? 'yes' : 'no';
-        xyWords.set(d.xyIsZ ? 'right-handed' : 'it gives −z: left-handed');
+        xyWords.set(d.xyIsZ ? '' : '(it gives −z)');
         rule.set(d.hand === 'right' ? 'Right hand: fingers curl from x toward y, thumb along z.' : 'Left hand: fingers curl from x toward y, thumb along z.');
       },
       highlight(key) {
@@ -228,7 +222,8 @@ export default defineFigure<State, Derived>({
     const handLabel = kit.label('right hand', 'fg');
     let handText = 'right hand';
 
-    const mid = [Math.cos(Math.PI / 4), Math.sin(Math.PI / 4), 0, 0] as const;
+    // Just outside the curl's start, on the far side of x from it: clear of z whichever way it points.
+    const HAND_AT = [CURL_R + 0.35, -0.36, 0, 1] as const;
     return {
       scene,
       update(s, d) {
@@ -243,12 +238,12 @@ export default defineFigure<State, Derived>({
         axes[2].set([0, 0, 0], [d.z[0] * AXIS, d.z[1] * AXIS, d.z[2] * AXIS]);
         kit.place(hand, d.M);
         thumb.set([0, 0, 0], [d.z[0] * THUMB, d.z[1] * THUMB, d.z[2] * THUMB]);
-        // Labels: the thumb's beside it, the hand's outside the middle of the curl.
+        // Labels: the thumb's beside its middle (on the −y side), the hand's by the curl's start.
         // Beside the thumb's middle, on the side away from the curl (which lies between x and y).
-        const t = THUMB * 0.5;
-        thumbLabel.world.set(d.z[0] * t - 0.16 * (d.x[0] + d.y[0]), d.z[1] * t - 0.16 * (d.x[1] + d.y[1]), d.z[2] * t - 0.16 * (d.x[2] + d.y[2]));
-        const m = transform(d.M, mid);
-        handLabel.world.set(m[0] * (CURL_R + 0.32), m[1] * (CURL_R + 0.32), m[2] * (CURL_R + 0.32));
+        const t = THUMB * 0.45;
+        thumbLabel.world.set(d.z[0] * t - 0.2 * d.y[0], d.z[1] * t - 0.2 * d.y[1], d.z[2] * t - 0.2 * d.y[2]);
+        const m = transform(d.M, HAND_AT);
+        handLabel.world.set(m[0], m[1], m[2]);
         const ht = d.hand === 'right' ? 'right hand' : 'left hand';
         if (ht !== handText) handLabel.el.textContent = handText = ht;
         handLabel.el.style.color = d.hand === 'right' ? 'var(--fg)' : 'var(--warn)';

@@ -43,14 +43,14 @@ const X4 = [1, 0, 0, 1] as const;
 // The two copies sit left and right as seen from the default camera (azimuth 35°), a little below the centre.
 const AZ = 35 * DEG;
 const RIGHT: Vec3 = [Math.cos(AZ), 0, -Math.sin(AZ)];
-const OFFSET = 1.5;
-const SIZE = 0.8; // each copy's scale
-const SHIFT = -0.12; // the x-axes reach further right than the z-axes reach left: centre the pair by eye
+const OFFSET = 1.2;
+const SIZE = 0.64; // each copy's scale
+const SHIFT = -0.1; // the x-axes reach further right than the z-axes reach left: centre the pair by eye
 const CENTRES: readonly Vec3[] = [
-  [(SHIFT - OFFSET) * RIGHT[0], -0.3, (SHIFT - OFFSET) * RIGHT[2]],
-  [(SHIFT + OFFSET) * RIGHT[0], -0.3, (SHIFT + OFFSET) * RIGHT[2]],
+  [(SHIFT - OFFSET) * RIGHT[0], -0.2, (SHIFT - OFFSET) * RIGHT[2]],
+  [(SHIFT + OFFSET) * RIGHT[0], -0.2, (SHIFT + OFFSET) * RIGHT[2]],
 ];
-const AXIS_LEN = 1.3;
+const AXIS_LEN = 1.2;
 const F_AT: Vec3 = [0.1, 0.1, 0];
 const F_SIZE = 0.75;
 
@@ -291,7 +291,7 @@ export default defineFigure<State, Derived>({
       const formula = [math(...NAMES['y-x'][i === 0 ? 'left' : 'right']), math(...NAMES['z-z'][i === 0 ? 'left' : 'right'])];
       const words = h('span', { style: 'font: 500 0.85em/1.2 system-ui, sans-serif; color: var(--muted)' });
       el.append(...formula, h('br'), words);
-      title.world.set(c[0], c[1] + (AXIS_LEN + 0.62) * SIZE, c[2]);
+      title.world.set(c[0], c[1] + (AXIS_LEN + 0.8) * SIZE, c[2]);
       return { ghost, f, image, route, end, title, formula, words, base };
     });
     const sign = kit.label('≠', 'warn');

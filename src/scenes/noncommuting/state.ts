@@ -5,4 +5,4 @@ export const schema = defineSchema('noncommuting', 'Rotations do not commute', {
   pair: oneOf('y-x', ['y-x', 'z-z'] as const, 'pair of rotations'),
   theta: angle(deg(90), { label: 'angle θ' }),
   phi: angle(deg(90), { label: 'angle φ' }),
-}, { aspect: '16 / 9', reserve: '21em', reserveNarrow: '32em' });
+}, { aspect: '4 / 3', reserve: '21em', reserveNarrow: '32em' });

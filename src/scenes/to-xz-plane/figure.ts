@@ -251,7 +251,7 @@ export default defineFigure<State, Derived>({
     disc('u', 0.06, rotationY(90 * DEG)); // the circle's plane z = 0 turned to x = 0
     disc('accent', 0.07, rotationX(-90 * DEG)); // … and to y = 0
     const planeLabel = kit.label('xz-plane', 'accent');
-    planeLabel.world.set(-DISC_R * 0.75, 0, DISC_R * 0.72);
+    planeLabel.world.set(DISC_R * 0.8, 0, -DISC_R * 0.55);
     Object.assign(planeLabel.el.style, { fontSize: '12px', fontWeight: '500' });
     const yzLabel = kit.label('yz-plane', 'u');
     yzLabel.world.set(0, DISC_R * 0.82, -DISC_R * 0.5);
