@@ -246,19 +246,34 @@ async function controlsReachable(page: Page, within = ''): Promise<Reach> {
         problems.push(`${name(el)}: off screen sideways (${Math.round(r.left)}…${Math.round(r.right)} of ${vw}) even when scrolled to`);
         continue;
       }
-      const cx = r.left + r.width / 2;
-      const cy = r.top + r.height / 2;
-      if (cy < 0 || cy > innerHeight) {
-        problems.push(`${name(el)}: its centre is off screen after scrolling to it (${Math.round(cy)} of ${innerHeight})`);
+      // A link that wraps has one box per line: it is hit when the centre of any of its line boxes is.
+      const composedContains = (outer: Element, inner: Node | null): boolean => {
+        for (let n: Node | null = inner; n; n = (n as Element).assignedSlot ?? n.parentNode ?? ((n as ShadowRoot).host ?? null)) if (n === outer) return true;
+        return false;
+      };
+      let hitsIt = false;
+      let hit: Element | null = null;
+      let offScreen = true;
+      for (const box of [...el.getClientRects()].filter((b) => b.width >= 1 && b.height >= 1)) {
+        const cx = box.left + box.width / 2;
+        const cy = box.top + box.height / 2;
+        if (cy < 0 || cy > innerHeight || cx < 0 || cx > vw) continue;
+        offScreen = false;
+        hit = document.elementFromPoint(cx, cy);
+        while (hit?.shadowRoot) {
+          const inner = hit.shadowRoot.elementFromPoint(cx, cy);
+          if (!inner || inner === hit) break;
+          hit = inner;
+        }
+        if (hit && (composedContains(el, hit) || !!(hit as HTMLElement).closest?.('label')?.contains(el))) {
+          hitsIt = true;
+          break;
+        }
+      }
+      if (offScreen) {
+        problems.push(`${name(el)}: off screen after scrolling to it (${Math.round(r.top)}…${Math.round(r.bottom)} of ${innerHeight})`);
         continue;
       }
-      let hit = document.elementFromPoint(cx, cy) as Element | null;
-      while (hit?.shadowRoot) {
-        const inner = hit.shadowRoot.elementFromPoint(cx, cy);
-        if (!inner || inner === hit) break;
-        hit = inner;
-      }
-      const hitsIt = !!hit && (hit === el || el.contains(hit) || !!(hit as HTMLElement).closest?.('label')?.contains(el));
       if (!hitsIt) problems.push(`${name(el)}: covered at its centre by ${hit ? name(hit as HTMLElement) : 'nothing'}`);
     }
     (document.activeElement as HTMLElement | null)?.blur();

@@ -1,7 +1,7 @@
 // A thick polyline (WebGL lines are 1 px): a fixed pool of thin cylinders, one per segment, placed by math matrices.
 // Not in the kit yet; the rotation figures (axis-rotations, noncommuting, cayley, to-xz-plane) share it from here.
 import { Group, Mesh, MeshBasicMaterial, MeshLambertMaterial, SphereGeometry } from 'three';
-import { frameMatrix, multiply, orthonormalFrame, scale, translation } from '../../math/index.ts';
+import { orthonormalFrame, type Mat4 } from '../../math/index.ts';
 import type { Kit } from '../kit.ts';
 import { applyMatrix } from '../adapter.ts';
 import type { Palette } from '../../embed/palette.ts';
@@ -11,6 +11,8 @@ export class Tube {
   private readonly segments: Mesh[] = [];
   private readonly joints: Mesh[] = [];
   readonly capacity: number;
+  /** One placement matrix, rewritten for each segment and joint (row-major, as the math writes it). */
+  private readonly m: number[] = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
   /** `capacity` points (capacity − 1 segments) of radius `r`; `opacity` < 1 draws it translucent. */
   constructor(kit: Kit, capacity: number, color: keyof Palette, r = 0.012, opacity = 1) {
@@ -56,14 +58,27 @@ export class Tube {
         seg.visible = false;
         continue;
       }
+      // translation(x, y, z) · frameMatrix(t, u, v) · scale(1, 1, len) = the columns t, u, len·v and the tail (6.60):
+      // the shaft is built along +z, and the frame's v is the segment's direction.
       const f = orthonormalFrame([dx, dy, dz]);
-      applyMatrix(seg, multiply(translation(x, y, z), multiply(frameMatrix(f.t, f.u, f.v), scale(1, 1, len))));
+      const m = this.m;
+      m[0] = f.t[0]; m[1] = f.u[0]; m[2] = f.v[0] * len; m[3] = x;
+      m[4] = f.t[1]; m[5] = f.u[1]; m[6] = f.v[1] * len; m[7] = y;
+      m[8] = f.t[2]; m[9] = f.u[2]; m[10] = f.v[2] * len; m[11] = z;
+      applyMatrix(seg, m as unknown as Mat4);
       seg.visible = true;
     }
     for (let i = 0; i < this.joints.length; i++) {
       const j = this.joints[i];
       j.visible = i < n;
-      if (j.visible) applyMatrix(j, translation(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]));
+      if (!j.visible) continue;
+      const m = this.m;
+      m[0] = m[5] = m[10] = 1;
+      m[1] = m[2] = m[4] = m[6] = m[8] = m[9] = 0;
+      m[3] = flat[3 * i];
+      m[7] = flat[3 * i + 1];
+      m[11] = flat[3 * i + 2];
+      applyMatrix(j, m as unknown as Mat4);
     }
   }
 

@@ -6,4 +6,4 @@ export const schema = defineSchema('cross', 'The cross product', {
   a: vec3([-0.2, 0.6, -1.2], { maxAbs: 6, label: 'vector a' }),
   b: vec3([-1.2, 0.4, 0], { maxAbs: 6, label: 'vector b' }),
   swap: boolean(false, 'show b × a'),
-}, { aspect: '4 / 3', reserve: '13em', reserveNarrow: '21em' });
+}, { aspect: '4 / 3', reserve: '24.5em', reserveNarrow: '35.5em' });

@@ -5,4 +5,4 @@ import { defineSchema, vec3 } from '../../embed/schema.ts';
 export const schema = defineSchema('dot-shadow', 'The component of a along b', {
   a: vec3([1, 2, 2], { maxAbs: 10, label: 'vector a' }),
   b: vec3([3, 0, 4], { maxAbs: 10, nonZero: true, label: 'vector b' }),
-}, { aspect: '4 / 3', reserve: '11em', reserveNarrow: '18em' });
+}, { aspect: '4 / 3', reserve: '20.5em', reserveNarrow: '34em' });

@@ -35,6 +35,8 @@ const CSS = `
 .vx-table .vx-foot { border-top: 1.5px solid var(--fg); padding-top: 0.1em; font-weight: 700; }
 .vx-table .vx-footl { text-align: end; padding-top: 0.1em; }
 .vx-table .lit { background: color-mix(in srgb, var(--highlight) 45%, transparent); }
+.fig[data-theme="dark"] .vx-table .lit { background: color-mix(in srgb, var(--highlight) 18%, transparent); } /* AA for a, b, fg on it */
+.vx-table > [role="row"] { display: contents; }
 `;
 
 export function styleElement(): HTMLStyleElement {
@@ -118,28 +120,30 @@ export class VectorTable {
     this.el.style.gridTemplateColumns = `repeat(${n}, auto)`;
     const heads: HTMLElement[] = [h('span', { class: 'vx-h', role: 'columnheader' })];
     columns.forEach((c) => heads.push(h('span', { class: 'vx-h', role: 'columnheader' }, c.head ?? '')));
-    this.el.append(...heads);
+    this.el.append(h('div', { role: 'row' }, ...heads)); // rows: ARIA tables need them (display: contents keeps the grid)
     const perCol: HTMLElement[][] = columns.map((_, i) => [heads[i + 1]]);
     columns.forEach((c) => this.cols.push(c.op === undefined ? [] : null));
     ['x', 'y', 'z'].forEach((axis) => {
-      this.el.append(h('span', { class: 'vx-rl', role: 'rowheader' }, axis));
+      const row = h('div', { role: 'row' }, h('span', { class: 'vx-rl', role: 'rowheader' }, axis));
+      this.el.append(row);
       columns.forEach((c, i) => {
         if (c.op !== undefined) {
-          this.el.append(h('span', { class: 'vx-op', 'aria-hidden': 'true' }, c.op));
+          row.append(h('span', { class: 'vx-op', 'aria-hidden': 'true' }, c.op));
           return;
         }
         const t = liveText('vx-c');
         t.el.setAttribute('role', 'cell');
         this.cols[i]!.push(t);
         perCol[i].push(t.el);
-        this.el.append(t.el);
+        row.append(t.el);
       });
     });
     if (opts.footLabel) {
-      const lab = h('span', { class: 'vx-footl' }, opts.footLabel);
+      const lab = h('span', { class: 'vx-footl', role: 'rowheader' }, opts.footLabel);
       lab.style.gridColumn = `1 / ${n}`;
       const f = liveText('vx-c vx-foot');
-      this.el.append(lab, f.el);
+      f.el.setAttribute('role', 'cell');
+      this.el.append(h('div', { role: 'row' }, lab, f.el));
       this.foot = f;
     } else this.foot = null;
     columns.forEach((c, i) => {

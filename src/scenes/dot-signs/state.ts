@@ -4,4 +4,4 @@ import { defineSchema, vec3 } from '../../embed/schema.ts';
 export const schema = defineSchema('dot-signs', 'The sign of a dot product', {
   a: vec3([1.2, 0.5, 0.6], { maxAbs: 4, label: 'vector a' }),
   b: vec3([0.3, 1.1, -0.2], { maxAbs: 4, label: 'vector b' }),
-}, { aspect: '4 / 3', reserve: '11em', reserveNarrow: '18em' });
+}, { aspect: '4 / 3', reserve: '19em', reserveNarrow: '33em' });
