@@ -1,3 +1,4 @@
+/// <reference types="vitest/config" />
 // Vite: the chapter page, the iframe embed page and the script-tag embed, built as one static site.
 // Pages live in src/pages (the project's top level is fixed); the site works from any sub-path (base './').
 import { defineConfig } from 'vite';

@@ -111,7 +111,8 @@ describe('axe, the chapter page (WCAG 2.1 A/AA, every figure mounted)', () => {
     await w.page.waitForTimeout(400);
     expect(await w.page.getAttribute('.theme-toggle', 'aria-pressed')).toBe('true');
     expect(await shownThemes(w.page)).toEqual({ page: 'dark', figures: Object.keys(statuses).map(() => 'dark') });
-    await expectNoViolations(w.page, 'chapter, dark by the toggle');
+    // The whole rule set runs in the system-dark test below; a theme changes colours only, so here the colour rules.
+    await expectNoViolations(w.page, 'chapter, dark by the toggle', { runOnly: { type: 'rule', values: ['color-contrast', 'link-in-text-block'] } });
     expect(w.problems).toEqual([]);
     await w.close();
   }, 400_000);

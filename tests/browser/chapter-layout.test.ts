@@ -7,7 +7,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
 import { launchChromium, scrollThrough } from './harness.ts';
 
-const DIST = process.env.TG_DIST ?? resolve(import.meta.dirname, '../../dist'); // what global-setup built
+const DIST = inject('distDir'); // what global-setup built
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 const AXE = readFileSync(resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js'), 'utf8');
 const WIDTHS = [320, 1440] as const;

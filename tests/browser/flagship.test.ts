@@ -7,7 +7,7 @@ import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium } from './harness.ts';
 
-const DIST = resolve(import.meta.dirname, '../../dist');
+const DIST = inject('distDir'); // what global-setup built
 
 interface Fig extends HTMLElement {
   state: Record<string, unknown>;

@@ -28,6 +28,7 @@ export default async function setup(project: TestProject) {
   servers.push(site);
   const host = await startStaticServer({ dir: resolve(import.meta.dirname, 'fixtures'), csp: false });
   servers.push(host);
+  project.provide('distDir', dist);
   project.provide('siteUrl', site.url);
   project.provide('subPathUrl', `${site.url}course/book/`);
   project.provide('hostUrl', host.url);

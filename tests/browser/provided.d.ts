@@ -3,6 +3,8 @@ import 'vitest';
 
 declare module 'vitest' {
   export interface ProvidedContext {
+    /** The folder the global setup built and serves (dist/, or $TG_OUT_DIR). */
+    distDir: string;
     /** The built site at the root of its origin, e.g. http://127.0.0.1:PORT/ */
     siteUrl: string;
     /** The same site served under a sub-path: http://127.0.0.1:PORT/course/book/ */
