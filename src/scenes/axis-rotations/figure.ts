@@ -216,7 +216,7 @@ export default defineFigure<State, Derived>({
           rule.set(`90°: the cyclic rule says ${s.probe} → ${where}`);
           const ok = d.quarterError < 1e-12;
           ruleMark.set(ok ? '✓' : '✗');
-          ruleMark.el.className = ok ? 'yes' : 'no';
+          if (ruleMark.el.className !== (ok ? 'yes' : 'no')) ruleMark.el.className = ok ? 'yes' : 'no';
         } else {
           rule.set(`at 90° the cyclic rule says ${s.probe} → ${where}`);
           ruleMark.set('');

@@ -232,7 +232,7 @@ export default defineFigure<State, Derived>({
     for (const t of [theta, thetaAc]) t.el.style.minWidth = '4.2em';
     const mark = (t: { el: HTMLElement; set(x: string): void }, ok: boolean) => {
       t.set(ok ? '✓' : '✗');
-      t.el.className = ok ? 'yes' : 'no';
+      if (t.el.className !== (ok ? 'yes' : 'no')) t.el.className = ok ? 'yes' : 'no';
     };
     const muted = 'color: var(--muted)';
     // Captions above the matrices, so 𝕏_v, Q, v and the round trip share one row at ~560 px.

@@ -234,7 +234,7 @@ export default defineFigure<State, Derived>({
       const away = hasPerp ? scaleVector(unitize(d.perp), -1) : ([0, -1, 0] as Vec3);
       abLabel.visible = showShadow;
       abLabel.world.set(P[0] / 2 + away[0] * 0.28 * k, P[1] / 2 + away[1] * 0.28 * k, P[2] / 2 + away[2] * 0.28 * k);
-      lenText.set(`length ${fmt(d.signed)}`);
+      lenText.set(`a·b/‖b‖ = ${fmt(d.signed)}`);
     };
     stage.redraw = () => {
       if (last) draw(last.s, last.d);

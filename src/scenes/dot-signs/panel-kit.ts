@@ -25,6 +25,7 @@ const CSS = `
 .vx-group { display: inline-flex; flex-wrap: wrap; gap: 0.3em; align-items: center; }
 .vx-group > .vx-muted { font-size: 0.85em; margin-right: 0.1em; }
 .vx-hint { color: var(--muted); font-size: 0.85em; }
+button:disabled { opacity: 0.45; cursor: default; border-color: var(--border); }
 .vx-table { display: inline-grid; column-gap: 0.4em; row-gap: 0.02em; align-items: baseline; font-variant-numeric: tabular-nums;
   justify-content: start; }
 .vx-table .vx-h { font: italic 700 1em/1.3 Georgia, "Times New Roman", serif; text-align: end; white-space: nowrap; border-radius: 3px; padding: 0 0.15em; }

@@ -35,7 +35,7 @@ export const TOWARD_VIEWER: Vec3 = [Math.cos(20 * DEG) * Math.sin(VIEW_AZIMUTH *
 /** The frame a tip must stay inside (NDC; the rest is room for its label), and the zoom range. */
 const MX = 0.86;
 const MY = 0.82;
-const MIN_S = 0.6;
+const MIN_S = 0.85;
 const MAX_S = 200;
 
 const reducedMotion = () => typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;

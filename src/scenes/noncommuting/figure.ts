@@ -239,7 +239,7 @@ export default defineFigure<State, Derived>({
         sumDiff.set(fmtSmall(d.sumDiff));
         const sumOk = d.sumDiff < 1e-12;
         sumMark.set(sumOk ? '✓' : '✗');
-        sumMark.el.className = sumOk ? 'yes' : 'no';
+        if (sumMark.el.className !== (sumOk ? 'yes' : 'no')) sumMark.el.className = sumOk ? 'yes' : 'no';
         endLeft.el.style.display = yx ? '' : 'none';
         if (yx) {
           endLeft.set(`left: x lands at ${fmtVec(d.left.end)}${axisWord(d.left.end)}`);

@@ -5,4 +5,4 @@ export const schema = defineSchema('points-vectors', 'Points move, vectors do no
   p: vec3([1, 0.5, 0], { maxAbs: 4, label: 'point p' }),
   v: vec3([0, 1, 0.5], { maxAbs: 4, label: 'vector v' }),
   offset: vec3([1, 0, 0.5], { maxAbs: 4, label: 'translation' }),
-}, { aspect: '4 / 3', reserve: '22.3em', reserveNarrow: '25.6em' });
+}, { aspect: '4 / 3', reserve: '23.8em', reserveNarrow: '24.7em' });

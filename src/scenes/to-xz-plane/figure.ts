@@ -183,7 +183,7 @@ export default defineFigure<State, Derived>({
     const sofar = liveText('');
     const mark = (t: { el: HTMLElement; set(x: string): void }, ok: boolean) => {
       t.set(ok ? '✓' : '✗');
-      t.el.className = ok ? 'yes' : 'no';
+      if (t.el.className !== (ok ? 'yes' : 'no')) t.el.className = ok ? 'yes' : 'no';
     };
     ctx.panel.append(
       h('div', { class: 'row' }, mM.el, h('span', { class: 'op' }, '·'), mV.el, h('span', { class: 'op' }, '='), mVxz.el, math('= ', sub('v', 'xz'))),
