@@ -35,12 +35,12 @@ interface Derived {
   viaCos: number | null;
   agree: boolean;
   bHat: Vec3;
-  /** Whether −2b still fits the ±10 box (else the button halves instead). */
-  canDouble: boolean;
+  /** The reverse button halves b (as in the chapter), or doubles a short b. */
+  halve: boolean;
 }
 
 const DEG = 180 / Math.PI;
-const MAX = 10;
+const MAX = 6;
 
 export default defineFigure<State, Derived>({
   schema,
@@ -77,7 +77,7 @@ export default defineFigure<State, Derived>({
       viaCos,
       agree: Math.abs((viaCos ?? 0) - signed) <= 1e-9 * Math.max(1, aLen),
       bHat: unitize(s.b),
-      canDouble: Math.max(Math.abs(s.b[0]), Math.abs(s.b[1]), Math.abs(s.b[2])) * 2 <= MAX,
+      halve: bLen >= 0.5,
     };
   },
 
@@ -88,10 +88,10 @@ export default defineFigure<State, Derived>({
 
   panel(ctx) {
     const setB = (b: Vec3) => ctx.setState({ b });
-    const flip = button('b → −2b', 'Reverse and double b: the shadow does not change (the sign and scale of b cancel in (6.14))', () => {
-      // −2b while it fits the ±10 box, else −b/2: either way the shadow must not move.
+    const flip = button('b → −b/2', 'Reverse and halve b: the shadow does not change (the sign and scale of b cancel in (6.14))', () => {
+      // −b/2, as in the chapter; a short b is reversed and doubled instead. Either way the shadow must not move.
       const b = ctx.getState().b;
-      const f = Math.max(Math.abs(b[0]), Math.abs(b[1]), Math.abs(b[2])) * 2 <= MAX ? -2 : -0.5;
+      const f = length(b) >= 0.5 ? -0.5 : -2;
       setB([b[0] * f, b[1] * f, b[2] * f].map((x) => (x === 0 ? 0 : x)) as unknown as Vec3);
     });
     const unit = button('b/‖b‖', 'Unitize b: then b · b = 1 and a · b alone is the signed shadow length', () => {
@@ -171,7 +171,7 @@ export default defineFigure<State, Derived>({
           dirWhy.textContent = zero ? 'a · b = 0: a is perpendicular to b' : dir === 'along' ? 'a · b > 0: the shadow points the way b does' : 'a · b < 0: the shadow points back along the line';
           setBadge(zero ? 'vx-accent' : dir === 'along' ? 'vx-ok' : 'vx-warn');
         }
-        flip.textContent = d.canDouble ? 'b → −2b' : 'b → −b/2';
+        flip.textContent = d.halve ? 'b → −b/2' : 'b → −2b';
       },
       highlight(key) {
         table.highlight(key);

@@ -1,8 +1,7 @@
 // State schema of the `dot-shadow` figure (Fig 6.5, (6.14)): a and b, and the component of a along b. No three.
-// Components up to 10: the chapter's "reverse and double b" try-link sets b = (−6, 0, −8).
 import { defineSchema, vec3 } from '../../embed/schema.ts';
 
 export const schema = defineSchema('dot-shadow', 'The component of a along b', {
-  a: vec3([1, 2, 2], { maxAbs: 10, label: 'vector a' }),
-  b: vec3([3, 0, 4], { maxAbs: 10, nonZero: true, label: 'vector b' }),
+  a: vec3([1, 2, 2], { maxAbs: 6, label: 'vector a' }),
+  b: vec3([3, 0, 4], { maxAbs: 6, nonZero: true, label: 'vector b' }),
 }, { aspect: '4 / 3', reserve: '20.5em', reserveNarrow: '34em' });
