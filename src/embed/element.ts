@@ -255,7 +255,6 @@ export class TgFigure extends HTMLElement {
   }
 
   private render(): void {
-    if (!(globalThis as { __ab?: { skipPanel?: boolean } }).__ab?.skipPanel) // TEMP-AB
     this.panel?.update(this.current, this.derived);
     this.mounted?.update(this.current, this.derived);
   }

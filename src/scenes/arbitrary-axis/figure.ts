@@ -155,7 +155,6 @@ export default defineFigure<State, Derived>({
       ),
     );
 
-    const matrices = [mR, mRz, mRt];
     return {
       update(s, d) {
         angle.set(Math.round((s.angle * 180) / Math.PI));
@@ -172,11 +171,11 @@ export default defineFigure<State, Derived>({
         orth.set(superscript(fmtSci(d.orthError)));
         const orthOk = d.orthError < 1e-12;
         orthMark.set(orthOk ? '✓' : '✗');
-        orthMark.el.className = orthOk ? 'yes' : 'no';
+        orthMark.el.classList.toggle('no', !orthOk);
         det.set(d.det.toFixed(6));
         const detOk = Math.abs(d.det - 1) < 1e-12;
         detMark.set(detOk ? '✓' : '✗');
-        detMark.el.className = detOk ? 'yes' : 'no';
+        detMark.el.classList.toggle('no', !detOk);
         yxv.set(fmt(d.yxv));
         const text =
           d.special === 'plus-y'
@@ -188,7 +187,6 @@ export default defineFigure<State, Derived>({
                 : 'general case: t = y × v/‖y × v‖';
         frameCase.set(text);
         frameCase.el.classList.toggle('on', d.special !== null || d.yxv < 0.1);
-        void matrices;
       },
       highlight(key) {
         mR.highlight(key);

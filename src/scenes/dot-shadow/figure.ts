@@ -171,7 +171,8 @@ export default defineFigure<State, Derived>({
           dirWhy.textContent = zero ? 'a · b = 0: a is perpendicular to b' : dir === 'along' ? 'a · b > 0: the shadow points the way b does' : 'a · b < 0: the shadow points back along the line';
           setBadge(zero ? 'vx-accent' : dir === 'along' ? 'vx-ok' : 'vx-warn');
         }
-        flip.textContent = d.halve ? 'b → −b/2' : 'b → −2b';
+        const flipText = d.halve ? 'b → −b/2' : 'b → −2b';
+        if (flip.textContent !== flipText) flip.textContent = flipText;
       },
       highlight(key) {
         table.highlight(key);
@@ -187,14 +188,15 @@ export default defineFigure<State, Derived>({
     const b = kit.arrow({ color: 'b', label: 'b', key: 'b', radius: 0.02 });
     const shadow = kit.arrow({ color: 'c', key: 'ab', radius: 0.034 });
     const line = new Segments(kit, 2, 'b', 0.5);
-    const drop = new Segments(kit, 60, 'fg', 0.75);
+    // What is left over, a − a_b: from the shadow's tip up to a's tip, perpendicular to the line.
+    const rest = kit.arrow({ color: 'fg', key: 'perp', radius: 0.009, faint: true });
     const corner = new Segments(kit, 2, 'fg', 1);
     const tri = new Fill(kit, 1, 'a', 0.12);
     // One label under the shadow: its name and its signed length a · b / ‖b‖.
     const abLabel = kit.label(' ', 'c');
     const lenText = liveText('');
     abLabel.el.replaceChildren(h('b', {}, 'a'), h('sub', {}, 'b'), h('span', { style: 'font: 600 13px/1 system-ui, sans-serif; margin-left: 0.4em' }, lenText.el));
-    scene.add(stage.group, line.object, tri.object, drop.object, corner.object, b.object, shadow.object, a.object);
+    scene.add(stage.group, line.object, tri.object, rest.object, corner.object, b.object, shadow.object, a.object);
 
     let last: { s: State; d: Derived } | null = null;
     const draw = (s: State, d: Derived) => {
@@ -209,12 +211,12 @@ export default defineFigure<State, Derived>({
       line.seg(scaleVector(d.bHat, -L), scaleVector(d.bHat, L));
       line.commit();
       const P = d.comp;
-      drop.clear();
       corner.clear();
       tri.clear();
       const hasPerp = d.perpLen > 1e-6 * Math.max(1, d.aLen);
+      placeArrow(kit, rest, P, d.perp, k);
+      rest.setShown(hasPerp);
       if (hasPerp) {
-        drop.dashed(s.a, P, 0.045 * k);
         tri.tri([0, 0, 0], P, s.a);
         // The right-angle mark at the foot P: one side back along the line, one side up toward a.
         const e2 = unitize(d.perp);
@@ -226,7 +228,6 @@ export default defineFigure<State, Derived>({
         corner.seg(p1, p2);
         corner.seg(p2, p3);
       }
-      drop.commit();
       corner.commit();
       tri.commit();
       // The label under the middle of the shadow, on the side away from a.

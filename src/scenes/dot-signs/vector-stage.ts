@@ -1,8 +1,8 @@
-// A stage shared by the three vector figures (dot-signs, dot-shadow, cross). Their try-links use vectors of length 3,
-// 5 and 10, far beyond the unit sphere the framework's camera frames, and the handles sit at the vectors' true tips,
-// so the world cannot be shrunk. Instead the CAMERA backs away: it rides a rig scaled by s about the look-at point, s
-// just large enough that every tip projects inside the frame, and arrows, knobs and markers are thickened by s so
-// they look the same at any zoom.
+// A stage shared by the three vector figures (dot-signs, dot-shadow, cross). Their try-links use vectors of length 3, 5
+// and 6 (and a × b of length 10), far beyond the unit sphere the framework's camera frames, and the handles sit at the
+// vectors' true tips, so the world cannot be shrunk. Instead the CAMERA backs away: it rides a rig scaled by s about the
+// look-at point, s just large enough that every tip projects inside the frame, and arrows, knobs and markers are
+// thickened by s so they look the same at any zoom.
 // The zoom never changes during a drag (the point under the pointer would run away); it eases to fit on release.
 // Built from selective three imports; every placement matrix comes from src/math.
 import {

@@ -131,7 +131,7 @@ export default defineFigure<State, Derived>({
         vt.set(fmt(d.vt, 3));
         const ok = d.handed < 1e-12;
         handed.set(ok ? '✓' : '✗');
-        handed.el.className = ok ? 'yes' : 'no';
+        handed.el.classList.toggle('no', !ok);
         stepText.set(STEP_WORDS[s.step] ?? '');
       },
       highlight(key) {

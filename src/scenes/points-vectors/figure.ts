@@ -92,6 +92,7 @@ export default defineFigure<State, Derived>({
     const mk = (name: string, i: number) => {
       const sl = slider({ label: h('span', { class: 'm' }, name), min: -4, max: 4, step: 0.05, value: s0.offset[i], format: (x) => fmt(x, 2), onInput: (x) => setOffset(i, x) });
       sl.el.classList.add('pv-slider');
+      sl.input.setAttribute('aria-label', `${name}, the translation along ${'xyz'[i]}`);
       return sl;
     };
     const sa = mk('a', 0);

@@ -143,18 +143,19 @@ export default defineFigure<State, Derived>({
       next[i] = x;
       ctx.setState({ offset: next });
     };
-    const mk = (name: string, cls: string, min: number, max: number, value: number, on: (x: number) => void) => {
+    const mk = (name: string, what: string, cls: string, min: number, max: number, value: number, on: (x: number) => void) => {
       const sl = slider({ label: h('span', { class: `m ${cls}` }, name), min, max, step: 0.05, value, format: (x) => fmt(x, 2), onInput: on });
       sl.el.classList.add('sc-slider');
+      sl.input.setAttribute('aria-label', `${name}, ${what}`);
       return sl;
     };
     const s0 = ctx.getState();
-    const sh = mk('h', 'key-x', 0.05, 3, s0.scale[0], (x) => setScale(0, x));
-    const sv = mk('v', 'key-y', 0.05, 3, s0.scale[1], (x) => setScale(1, x));
-    const sd = mk('d', 'key-z', 0.05, 3, s0.scale[2], (x) => setScale(2, x));
-    const oa = mk('a', '', -3, 3, s0.offset[0], (x) => setOffset(0, x));
-    const ob = mk('b', '', -3, 3, s0.offset[1], (x) => setOffset(1, x));
-    const oc = mk('c', '', -3, 3, s0.offset[2], (x) => setOffset(2, x));
+    const sh = mk('h', 'the scale factor along x', 'key-x', 0.05, 3, s0.scale[0], (x) => setScale(0, x));
+    const sv = mk('v', 'the scale factor along y', 'key-y', 0.05, 3, s0.scale[1], (x) => setScale(1, x));
+    const sd = mk('d', 'the scale factor along z', 'key-z', 0.05, 3, s0.scale[2], (x) => setScale(2, x));
+    const oa = mk('a', 'the offset along x', '', -3, 3, s0.offset[0], (x) => setOffset(0, x));
+    const ob = mk('b', 'the offset along y', '', -3, 3, s0.offset[1], (x) => setOffset(1, x));
+    const oc = mk('c', 'the offset along z', '', -3, 3, s0.offset[2], (x) => setOffset(2, x));
     const link = toggle('Link h = v = d', 'Linked: S(s)', (on) => {
       linked = on;
       link.set(on);
