@@ -65,7 +65,7 @@ describe('arbitrary-axis budgets', () => {
   it('≤ 2 ms of main-thread time per pointermove over a 300-move drag, and no task over 50 ms', async () => {
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const t0 = await metric(cdp, 'TaskDuration');
-    await circle(page, start.x, start.y, 300, 30);
+    await circle(page, start.x, start.y, 300, 45); // ends elsewhere than the warm-up (300 is a whole number of turns)
     const t1 = await metric(cdp, 'TaskDuration');
     const perMoveMs = ((t1 - t0) * 1000) / 300;
     const long = await page.evaluate(() => (window as unknown as { __long: number[] }).__long);
@@ -78,15 +78,34 @@ describe('arbitrary-axis budgets', () => {
   });
 
   it('the JS heap after 5,000 drag moves is within 2 MB of its value after the first 500', async () => {
+    // The same pointermove events the mouse sends (pointer 1, captured by the handle), dispatched in the page so
+    // 5,000 of them take seconds, not minutes; a frame is drawn after every second move.
+    const drag = (from: number, n: number) =>
+      page.evaluate(
+        async ([cx, cy, from, n]) => {
+          const handle = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.handle')!;
+          for (let i = from; i < from + n; i++) {
+            const a = (i / 60) * 2 * Math.PI;
+            const init = { pointerId: 1, pointerType: 'mouse', isPrimary: true, buttons: 1, bubbles: true, composed: true, clientX: cx + 30 * Math.cos(a), clientY: cy + 30 * Math.sin(a) };
+            handle.dispatchEvent(new PointerEvent('pointermove', init));
+            if (i % 2) await new Promise(requestAnimationFrame);
+          }
+        },
+        [start.x, start.y, from, n] as const,
+      );
     const heap = async () => {
+      await cdp.send('HeapProfiler.collectGarbage');
       await cdp.send('HeapProfiler.collectGarbage');
       return metric(cdp, 'JSHeapUsedSize');
     };
-    await circle(page, start.x, start.y, 500);
+    const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
+    await drag(0, 500);
     const h500 = await heap();
-    await circle(page, start.x, start.y, 4500, 500);
+    await drag(500, 4500);
     const h5000 = await heap();
+    const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     console.log(`[flagship] heap after 500 moves ${(h500 / 1e6).toFixed(2)} MB, after 5,000 ${(h5000 / 1e6).toFixed(2)} MB`);
+    expect(axis1).not.toEqual(axis0); // the events really dragged
     expect(h5000 - h500).toBeLessThan(2 * 1024 * 1024);
   }, 600_000);
 });

@@ -60,12 +60,17 @@ export default defineFigure<State, Derived>({
     const theta = aLen > 0 ? angleBetween(s.a, s.b) : null;
     const viaCos = theta === null ? null : aLen * Math.cos(theta);
     const signed = ab / bLen;
+    const ratio = ab / bb;
+    // A b so short that b · b underflows (a subnormal b from the API) has no usable ratio: refuse it with words.
+    if (!Number.isFinite(ratio) || !Number.isFinite(signed)) {
+      throw new RangeError(`b = ${fmtVec(s.b)} is too short: b · b = ${bb} leaves a · b / b · b undefined`);
+    }
     return {
       aLen,
       bLen,
       ab,
       bb,
-      ratio: ab / bb,
+      ratio,
       comp,
       compLen: length(comp),
       perp,

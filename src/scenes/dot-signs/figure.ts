@@ -192,7 +192,7 @@ export default defineFigure<State, Derived>({
           cth.set('—');
           polar.set(fmt(0));
           cos13.set('—');
-          th13.set('undefined');
+          th13.set('no angle');
         } else {
           th12.set(fmtAngle(d.theta));
           cth.set(paren(fmt(d.cos ?? 0, 3)));

@@ -119,24 +119,32 @@ export class VectorTable {
     const n = columns.length + 1;
     this.el = h('div', { class: 'vx-table', role: 'table', 'aria-label': label });
     this.el.style.gridTemplateColumns = `repeat(${n}, auto)`;
-    const heads: HTMLElement[] = [h('span', { class: 'vx-h', role: 'columnheader' })];
-    columns.forEach((c) => heads.push(h('span', { class: 'vx-h', role: 'columnheader' }, c.head ?? '')));
-    this.el.append(h('div', { role: 'row' }, ...heads)); // rows: ARIA tables need them (display: contents keeps the grid)
+    // Rows are `display: contents` (the grid lays out their cells) so the table keeps its ARIA row structure.
+    const row = () => {
+      const r = h('div', { role: 'row' });
+      r.style.display = 'contents';
+      this.el.append(r);
+      return r;
+    };
+    const headRow = row();
+    const heads: HTMLElement[] = [h('span', { class: 'vx-h', role: 'columnheader' }, h('span', { class: 'sr-only' }, 'component'))];
+    columns.forEach((c) => heads.push(h('span', c.op === undefined ? { class: 'vx-h', role: 'columnheader' } : { class: 'vx-h', 'aria-hidden': 'true' }, c.head ?? '')));
+    headRow.append(...heads);
     const perCol: HTMLElement[][] = columns.map((_, i) => [heads[i + 1]]);
     columns.forEach((c) => this.cols.push(c.op === undefined ? [] : null));
     ['x', 'y', 'z'].forEach((axis) => {
-      const row = h('div', { role: 'row' }, h('span', { class: 'vx-rl', role: 'rowheader' }, axis));
-      this.el.append(row);
+      const r = row();
+      r.append(h('span', { class: 'vx-rl', role: 'rowheader' }, axis));
       columns.forEach((c, i) => {
         if (c.op !== undefined) {
-          row.append(h('span', { class: 'vx-op', 'aria-hidden': 'true' }, c.op));
+          r.append(h('span', { class: 'vx-op', 'aria-hidden': 'true' }, c.op));
           return;
         }
         const t = liveText('vx-c');
         t.el.setAttribute('role', 'cell');
         this.cols[i]!.push(t);
         perCol[i].push(t.el);
-        row.append(t.el);
+        r.append(t.el);
       });
     });
     if (opts.footLabel) {
@@ -144,7 +152,7 @@ export class VectorTable {
       lab.style.gridColumn = `1 / ${n}`;
       const f = liveText('vx-c vx-foot');
       f.el.setAttribute('role', 'cell');
-      this.el.append(h('div', { role: 'row' }, lab, f.el));
+      row().append(lab, f.el);
       this.foot = f;
     } else this.foot = null;
     columns.forEach((c, i) => {
