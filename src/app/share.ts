@@ -103,7 +103,7 @@ function buildField(key: keyof ShareSnippets, label: string, help: string, multi
     ? h('textarea', { id, class: 'share-code', readonly: true, rows: key === 'script' ? 4 : 5, spellcheck: 'false', 'aria-describedby': `${id}-help` })
     : h('input', { id, class: 'share-code', type: 'text', readonly: true, spellcheck: 'false', 'aria-describedby': `${id}-help` });
   control.addEventListener('focus', () => control.select());
-  const button = h('button', { type: 'button', class: 'share-copy', 'aria-describedby': id }, 'Copy');
+  const button = h('button', { type: 'button', class: 'share-copy' }, 'Copy');
   button.setAttribute('aria-label', `Copy the ${label.toLowerCase()}`);
   button.addEventListener('click', () => void copy(control, label.toLowerCase()));
   fields[key] = { control };
