@@ -6,7 +6,7 @@ import { defineFigure } from '../contract.ts';
 import { fmt, h, liveText, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
-import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from './view-fit.ts';
+import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from '../view-fit.ts';
 import type { LineBasicMaterial } from 'three';
 
 interface State {

@@ -20,7 +20,7 @@ import { defineFigure } from '../contract.ts';
 import { fmt, h, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
-import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from './view-fit.ts';
+import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from '../view-fit.ts';
 
 type Order = 'scale-then-translate' | 'translate-then-scale';
 
