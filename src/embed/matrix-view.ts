@@ -13,6 +13,8 @@ export interface MatrixViewOptions {
   cellWidth?: number;
   /** Column heads shown under the matrix (e.g. ['t', 'u', 'v', '']), and the key each column lights. */
   colKeys?: readonly (string | null)[];
+  /** Text under each column (default: its key), e.g. ['y × v'] for the key 'yxv'. */
+  colHeads?: readonly (string | null)[];
   rowKeys?: readonly (string | null)[];
   /** Called with a key when the pointer enters a keyed column/row, with null when it leaves. */
   onHover?: (key: string | null) => void;
@@ -52,13 +54,17 @@ export class MatrixView {
       body.append(tr);
     }
     table.append(body);
-    const stack = h('span', { class: 'matrix-stack' }, h('span', { class: 'bracket' }, table));
+    const bracket = h('span', { class: 'bracket' }, table);
+    bracket.style.setProperty('--rows', String(opts.rows));
+    bracket.style.setProperty('--cols', String(opts.cols));
+    const stack = h('span', { class: 'matrix-stack' }, bracket);
     if (opts.colKeys?.some((k) => k)) {
       const heads = h('span', { class: 'matrix-heads', 'aria-hidden': 'true' });
       if (opts.cellWidth) heads.style.setProperty('--cell-w', `${opts.cellWidth}em`);
       for (let c = 0; c < opts.cols; c++) {
         const k = opts.colKeys[c];
-        const th = h('span', k ? { 'data-ck': k, class: `head key-${k}` } : { class: 'head' }, k ? h('b', {}, k) : '');
+        const text = opts.colHeads?.[c] ?? k;
+        const th = h('span', k ? { 'data-ck': k, class: `head key-${k}` } : { class: 'head' }, text ? h('b', {}, text) : '');
         heads.append(th);
         this.heads.push(th);
       }

@@ -89,9 +89,10 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .matrix-wrap.current .bracket::before, .matrix-wrap.current .bracket::after { border-color: var(--accent); border-width: 2.5px; }
 .matrix-wrap.current .matrix-caption { color: var(--accent); font-weight: 700; }
 .label sub { font-size: 0.7em; }
-.key-t { color: var(--t); } .key-u { color: var(--u); } .key-v { color: var(--v); }
+.key-t, .key-yxv { color: var(--t); } .key-u { color: var(--u); } .key-v { color: var(--v); }
 .key-x { color: var(--x); } .key-y { color: var(--y); } .key-z { color: var(--z); }
 .check { display: inline-block; white-space: nowrap; }
+.check > .fixed, .check > .yes, .check > .no, .check > .cell { margin-left: 0.3em; }
 .check .yes { color: var(--ok); font-weight: 700; }
 .check .no, .check .yes.no { color: var(--warn); font-weight: 700; }
 .cell { display: inline-block; text-align: start; font-variant-numeric: tabular-nums; }

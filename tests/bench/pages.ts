@@ -273,7 +273,17 @@ async function launchForLighthouse(): Promise<{ port: number; proc: ChildProcess
   return { port, proc, profile };
 }
 
-async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: number): Promise<LhRun[]> {
+/** Stops the Chromium we started (by its own handle) and waits until it has exited, so its profile can be removed. */
+async function stopChromium(proc: ChildProcess): Promise<void> {
+  if (proc.exitCode !== null || proc.signalCode !== null) return;
+  const exited = new Promise<void>((done) => proc.once('exit', () => done()));
+  proc.kill('SIGTERM');
+  const timer = setTimeout(() => proc.kill('SIGKILL'), 10_000);
+  await exited;
+  clearTimeout(timer);
+}
+
+async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: number, notes: string[]): Promise<LhRun[]> {
   const { default: lighthouse } = await import('lighthouse');
   const config = preset === 'desktop' ? (await import('lighthouse/core/config/desktop-config.js')).default : undefined;
   const out: LhRun[] = [];
@@ -303,10 +313,11 @@ async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: n
         warnings: (lhr.runWarnings ?? []).map(String),
       });
       log(`lighthouse ${preset} ${i + 1}/${runs} in ${((Date.now() - t0) / 1000).toFixed(0)} s: ${CATEGORIES.map((c) => `${c} ${fmtScore(out.at(-1)!.scores[c])}`).join(', ')}`);
+    } catch (error) {
+      notes.push(`Lighthouse ${preset} run ${i + 1} failed: ${String((error as Error)?.message ?? error).slice(0, 300)}`);
     } finally {
-      chrome.proc.kill();
-      await new Promise((r) => setTimeout(r, 500));
-      rmSync(chrome.profile, { recursive: true, force: true });
+      await stopChromium(chrome.proc);
+      rmSync(chrome.profile, { recursive: true, force: true, maxRetries: 5, retryDelay: 200 });
     }
   }
   return out;
@@ -353,38 +364,52 @@ async function main(): Promise<void> {
   const add = (metric: string, value: string, budget: string, ok: boolean | null) => {
     rows.push({ metric, value, budget, ok });
     if (ok === false) failed = true;
+    log(`${metric}: ${value}${budget ? ` (budget ${budget})` : ''}`);
+  };
+  /** Runs one part of the bench; a failure becomes a row and a note instead of losing the rest. */
+  const part = async (what: string, run: () => Promise<void>) => {
+    try {
+      await run();
+    } catch (error) {
+      add(what, 'FAILED', '', false);
+      notes.push(`${what} failed: ${String((error as Error)?.stack ?? error).slice(0, 600)}`);
+    }
   };
   try {
-    log('loading the chapter and scrolling through it…');
-    const load = await loadAndScroll(browser, url);
-    const entry = entryScriptBytes(dir);
-    add('entry script (module + modulepreloads), gzip', kb(entry), '≤ 60 KB', entry <= 60 * KB);
-    add('JS, first screen, gzip', kb(sum(load.first, 'js')), '', null);
-    add('JS, all (after a full scroll), gzip', kb(sum(load.all, 'js')), '≤ 250 KB', sum(load.all, 'js') <= 250 * KB);
-    add('CSS, first screen / all, gzip', `${kb(sum(load.first, 'css'))} / ${kb(sum(load.all, 'css'))}`, '', null);
-    add('fonts, first screen / all', `${kb(sum(load.first, 'font'))} / ${kb(sum(load.all, 'font'))} (${load.first.filter((x) => x.kind === 'font').length} / ${load.all.filter((x) => x.kind === 'font').length} files)`, '', null);
-    add('HTML, gzip', kb(sum(load.first, 'html')), '', null);
-    add('images (stills), first screen / all', `${kb(sum(load.first, 'image'))} / ${kb(sum(load.all, 'image'))}`, '', null);
-    add('WebGL contexts created / lost (full scroll)', `${load.gl.created} / ${load.gl.lost}`, '1 / 0', load.gl.created === 1 && load.gl.lost === 0);
-    add('cumulative layout shift (full scroll)', `${load.cls.toFixed(4)} (${load.shifts} shifts)`, '0.00', Number(load.cls.toFixed(2)) === 0);
-    notes.push(`figures after the scroll: ${Object.entries(load.statuses).map(([k, v]) => `${k} ${v}`).join(', ')}`);
+    await part('page load and full scroll', async () => {
+      log('loading the chapter and scrolling through it…');
+      const load = await loadAndScroll(browser, url);
+      const entry = entryScriptBytes(dir);
+      add('entry script (module + modulepreloads), gzip', kb(entry), '≤ 60 KB', entry <= 60 * KB);
+      add('JS, first screen, gzip', kb(sum(load.first, 'js')), '', null);
+      add('JS, all (after a full scroll), gzip', kb(sum(load.all, 'js')), '≤ 250 KB', sum(load.all, 'js') <= 250 * KB);
+      add('CSS, first screen / all, gzip', `${kb(sum(load.first, 'css'))} / ${kb(sum(load.all, 'css'))}`, '', null);
+      add('fonts, first screen / all', `${kb(sum(load.first, 'font'))} / ${kb(sum(load.all, 'font'))} (${load.first.filter((x) => x.kind === 'font').length} / ${load.all.filter((x) => x.kind === 'font').length} files)`, '', null);
+      add('HTML, gzip', kb(sum(load.first, 'html')), '', null);
+      add('images (stills), first screen / all', `${kb(sum(load.first, 'image'))} / ${kb(sum(load.all, 'image'))}`, '', null);
+      add('WebGL contexts created / lost (full scroll)', `${load.gl.created} / ${load.gl.lost}`, '1 / 0', load.gl.created === 1 && load.gl.lost === 0);
+      add('cumulative layout shift (full scroll)', `${load.cls.toFixed(4)} (${load.shifts} shifts)`, '0.00', Number(load.cls.toFixed(2)) === 0);
+      notes.push(`figures after the scroll: ${Object.entries(load.statuses).map(([k, v]) => `${k} ${v}`).join(', ')}`);
+    });
 
-    log('dragging the arbitrary-axis handle (300 moves)…');
-    const f = await openFlagship(browser, url);
-    const drag = await measureDrag(f.page, f.cdp);
-    add('drag: main-thread ms per pointermove (TaskDuration ÷ 300)', drag.taskMsPerMove.toFixed(2), '≤ 2 ms', drag.taskMsPerMove <= 2);
-    add('drag: pointermove handlers, median (p95) ms', `${drag.handlerMedian.toFixed(2)} (${drag.handlerP95.toFixed(2)})`, '≤ 2 ms', drag.handlerMedian <= 2);
-    add('drag: main-thread CPU ms per move (ThreadTime ÷ 300)', drag.cpuMsPerMove.toFixed(2), '', null);
-    add('drag: script / layout / style ms per move', `${drag.scriptMsPerMove.toFixed(2)} / ${drag.layoutMsPerMove.toFixed(2)} / ${drag.styleMsPerMove.toFixed(2)}`, '', null);
-    add('drag: wall ms per awaited move (frame-bound)', drag.wallMsPerMove.toFixed(0), '', null);
-    add('drag: longest task', `${drag.longest.toFixed(0)} ms`, '≤ 50 ms', drag.longest <= 50);
+    await part('dragging the arbitrary-axis handle', async () => {
+      log('dragging the arbitrary-axis handle (300 moves)…');
+      const f = await openFlagship(browser, url);
+      const drag = await measureDrag(f.page, f.cdp);
+      add('drag: main-thread ms per pointermove (TaskDuration ÷ 300)', drag.taskMsPerMove.toFixed(2), '≤ 2 ms', drag.taskMsPerMove <= 2);
+      add('drag: pointermove handlers, median (p95) ms', `${drag.handlerMedian.toFixed(2)} (${drag.handlerP95.toFixed(2)})`, '≤ 2 ms', drag.handlerMedian <= 2);
+      add('drag: main-thread CPU ms per move (ThreadTime ÷ 300)', drag.cpuMsPerMove.toFixed(2), '', null);
+      add('drag: script / layout / style ms per move', `${drag.scriptMsPerMove.toFixed(2)} / ${drag.layoutMsPerMove.toFixed(2)} / ${drag.styleMsPerMove.toFixed(2)}`, '', null);
+      add('drag: wall ms per awaited move (frame-bound)', drag.wallMsPerMove.toFixed(0), '', null);
+      add('drag: longest task', `${drag.longest.toFixed(0)} ms`, '≤ 50 ms', drag.longest <= 50);
 
-    log('5,000 drag moves for the heap…');
-    const heap = await measureHeap(f.page, f.cdp);
-    const growth = heap.after5000 - heap.after500;
-    add('JS heap growth, 500 → 5,000 drag moves', `${(growth / MB).toFixed(3)} MB (${(heap.after500 / MB).toFixed(2)} → ${(heap.after5000 / MB).toFixed(2)} MB)`, '≤ 2 MB', Math.abs(growth) <= 2 * MB);
-    if (f.errors.length) notes.push(`page errors during the drag: ${f.errors.slice(0, 3).join(' | ')}`);
-    await f.close();
+      log('5,000 drag moves for the heap…');
+      const heap = await measureHeap(f.page, f.cdp);
+      const growth = heap.after5000 - heap.after500;
+      add('JS heap growth, 500 → 5,000 drag moves', `${(growth / MB).toFixed(3)} MB (${(heap.after500 / MB).toFixed(2)} → ${(heap.after5000 / MB).toFixed(2)} MB)`, '≤ 2 MB', Math.abs(growth) <= 2 * MB);
+      if (f.errors.length) notes.push(`page errors during the drag: ${f.errors.slice(0, 3).join(' | ')}`);
+      await f.close();
+    });
   } finally {
     await browser.close();
   }
@@ -392,7 +417,11 @@ async function main(): Promise<void> {
   if (LH_RUNS > 0) {
     for (const preset of ['desktop', 'mobile'] as const) {
       log(`lighthouse, ${preset}, ${LH_RUNS} run(s)…`);
-      const runs = await lighthouseRuns(url, preset, LH_RUNS);
+      const runs = await lighthouseRuns(url, preset, LH_RUNS, notes);
+      if (!runs.length) {
+        add(`Lighthouse ${preset}`, 'FAILED (no run finished)', '', false);
+        continue;
+      }
       const med = Object.fromEntries(CATEGORIES.map((c) => [c, median(runs.map((r) => r.scores[c] ?? NaN))])) as Record<Category, number>;
       const want = (c: Category) => (preset === 'mobile' && c === 'performance' ? 0.95 : 1);
       for (const c of CATEGORIES) {

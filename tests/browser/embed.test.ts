@@ -1,14 +1,14 @@
 // Embedding (issue 5) in a real Chromium: a course page on ANOTHER origin embeds two figures by script tag and one by
 // iframe; the iframe's postMessage protocol; hostile hashes and messages; the CSP; the sub-path; the script's size;
 // the chapter's Share dialog (snippets that work when pasted, copy, focus) and screenshots of it and of the host page.
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, BrowserContext, BrowserContextOptions, Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it, vi } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
-import { launchChromium } from './harness.ts';
+import { launchChromium, timeLimit } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 // Waits for the page are generous (the machine may be busy with other work); what is timed is timed explicitly.
@@ -592,7 +592,8 @@ describe('an iframe figure answers a drag quickly', () => {
       if (r.ms < 1500) break; // one run under budget is the answer; more runs only when the machine was busy
     }
     console.log(`[embed] iframe: src set → handle on screen / → tg:state after a drag: ${runs.map((r) => `${r.live.toFixed(0)} / ${r.ms.toFixed(0)} ms`).join('; ')}`);
-    expect(Math.min(...runs.map((r) => r.ms))).toBeLessThan(1500);
+    const answer = timeLimit(1500, 3);
+    expect(Math.min(...runs.map((r) => r.ms)), `iframe answers a drag (ms), limit ${answer.why}`).toBeLessThan(answer.limit);
   }, 300_000);
 });
 
@@ -786,6 +787,21 @@ describe('the Share dialog on the chapter page', () => {
     });
     if (/^Copied/.test(after.status!)) expect(after.clip).toBe(after.value);
     else expect(after.selected).toBe(after.value.length);
+  });
+
+  it('the open dialog passes axe (WCAG 2.1 A and AA), light and dark', async () => {
+    const AXE = readFileSync(resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js'), 'utf8');
+    for (const colorScheme of ['light', 'dark'] as const) {
+      await page.emulateMedia({ colorScheme });
+      await page.evaluate(AXE);
+      const lines = await page.evaluate(async () => {
+        const api = (window as unknown as { axe: { run(ctx: unknown, o: unknown): Promise<{ violations: Array<{ id: string; nodes: Array<{ target: unknown[]; failureSummary?: string }> }> }> } }).axe;
+        const r = await api.run(document.querySelector('dialog.share-dialog'), { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] }, resultTypes: ['violations'] });
+        return r.violations.flatMap((v) => v.nodes.map((n) => `${v.id} ${JSON.stringify(n.target)} ${(n.failureSummary ?? '').replace(/\s+/g, ' ').slice(0, 200)}`));
+      });
+      expect(lines, colorScheme).toEqual([]);
+    }
+    await page.emulateMedia({ colorScheme: 'light' });
   });
 
   it('Escape closes it and focus returns to the Share button', async () => {

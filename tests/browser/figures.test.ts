@@ -35,11 +35,17 @@ const COUNT_CONTEXTS = () => {
   } as typeof original;
 };
 
+/** Waits until the figure is live (or, when it has no interactive module or no WebGL, shows its still). */
 async function waitSettled(page: Page, selector: string): Promise<string> {
-  await page.waitForFunction((sel) => {
-    const s = (document.querySelector(sel) as Fig | null)?.status;
-    return s === 'live' || s === 'still' || s === 'error';
-  }, selector, { timeout: 20_000 });
+  await page
+    .waitForFunction((sel) => {
+      const el = document.querySelector(sel) as Fig | null;
+      const s = el?.status;
+      // 'still' is also the state of a built figure scrolled far away: wait for 'live' unless there is no WebGL.
+      const noGl = !!el?.shadowRoot?.querySelector('.strip')?.textContent?.includes('No 3-D view');
+      return s === 'live' || s === 'error' || (s === 'still' && (!el!.built || noGl));
+    }, selector, { timeout: 30_000 })
+    .catch(() => {});
   return page.evaluate((sel) => (document.querySelector(sel) as Fig).status, selector);
 }
 

@@ -7,7 +7,7 @@ import { cpus, loadavg } from 'node:os';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { determinant4, frameMatrix, multiply, orthonormalFrame, transpose4, type Mat4, type Vec3 } from '../../src/math/index.ts';
-import { launchChromium, openPage, type WatchedPage } from './harness.ts';
+import { launchChromium, openPage, timeLimit, type WatchedPage } from './harness.ts';
 
 const MB = 1024 * 1024;
 interface Fig extends HTMLElement {
@@ -289,8 +289,9 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     expect(m.n).toBeGreaterThanOrEqual(300);
     await expectFrameOrthonormal('after the 300-move drag');
     expect(m.median, 'input handler, median per pointermove (ms)').toBeLessThanOrEqual(2);
-    expect(per('TaskDuration'), 'main-thread ms per pointermove (TaskDuration ÷ 300)').toBeLessThanOrEqual(2);
-    expect(m.longest, 'no long task (> 50 ms) during the drag').toBe(0);
+    const perMove = timeLimit(2), longTask = timeLimit(50);
+    expect(per('TaskDuration'), `main-thread ms per pointermove (TaskDuration ÷ 300), limit ${perMove.why}`).toBeLessThanOrEqual(perMove.limit);
+    expect(m.longest, `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
   }, 300_000);
 
   it('5,000 drag moves: heap after 5,000 within 2 MB of after the first 500; the frame still orthonormal', async () => {

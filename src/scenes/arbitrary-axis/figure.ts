@@ -234,7 +234,7 @@ export default defineFigure<State, Derived>({
             flat[3 * i + 2] = p[2];
           }
           arc.set(flat);
-          const mid = transform(rotationAboutAxis(s.angle / 2, d.frame.v), corner4);
+          const mid = transform(rotationAboutAxis(s.angle * 0.3, d.frame.v), corner4); // label near the arc's start
           const k = (mid[0] * d.frame.v[0] + mid[1] * d.frame.v[1] + mid[2] * d.frame.v[2]);
           const radial: Vec3 = [mid[0] - k * d.frame.v[0], mid[1] - k * d.frame.v[1], mid[2] - k * d.frame.v[2]];
           const out = length(radial) > 1e-6 ? unitize(radial) : ([0, 0, 0] as Vec3);

@@ -81,15 +81,15 @@ export default defineFigure<State, Derived>({
     ctx.controls.append(steps.el, plusY, minusY);
 
     const hover = (key: string | null) => ctx.highlight(key);
-    const col = (label: string, key: string | null, caption: Node | string) =>
-      new MatrixView({ label, rows: 3, cols: 1, caption, colKeys: key ? [key] : undefined, onHover: key ? hover : undefined });
+    const col = (label: string, key: string | null, caption: Node | string, head?: string) =>
+      new MatrixView({ label, rows: 3, cols: 1, caption, colKeys: key ? [key] : undefined, colHeads: head ? [head] : undefined, onHover: key ? hover : undefined });
     const math = (...parts: (string | [string])[]) => {
       const el = h('span');
       for (const p of parts) el.append(Array.isArray(p) ? h('b', {}, p[0]) : p);
       return el;
     };
     const mV = col('v', 'v', math(['v'], ' ='));
-    const mYxv = col('y cross v', 'yxv', math(['y'], ' × ', ['v'], ' ='));
+    const mYxv = col('y cross v', 'yxv', math(['y'], ' × ', ['v'], ' ='), 'y×v');
     const mT = col('t', 't', math(['t'], ' ='));
     const mU = col('u', 'u', math(['u'], ' = ', ['v'], ' × ', ['t'], ' ='));
     const len = liveText('cell', '3.4em');
