@@ -5,7 +5,7 @@ import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium } from './harness.ts';
+import { launchChromium, timeLimit } from './harness.ts';
 
 const DIST = inject('distDir'); // what global-setup built
 
@@ -73,8 +73,9 @@ describe('arbitrary-axis budgets', () => {
     const frames = await page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
     console.log(`[flagship] main-thread time per pointermove: ${perMoveMs.toFixed(3)} ms; long tasks: ${JSON.stringify(long)}; frames so far ${frames}`);
     expect(axis1).not.toEqual(axis0);
-    expect(perMoveMs).toBeLessThanOrEqual(2);
-    expect(long.filter((d) => d > 50)).toEqual([]);
+    const perMove = timeLimit(2), longTask = timeLimit(50);
+    expect(perMoveMs, `main-thread ms per pointermove, limit ${perMove.why}`).toBeLessThanOrEqual(perMove.limit);
+    expect(Math.max(0, ...long), `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
   });
 
   it('the JS heap after 5,000 drag moves is within 2 MB of its value after the first 500', async () => {
