@@ -37,14 +37,16 @@ export async function scrollThrough(page: Page, stepPause = 120): Promise<void> 
 
 /**
  * A time budget on a shared machine. Timings mean little while other work loads the CPUs, and `npm test` must
- * not turn red on a noisy neighbour, so by default the limit is `busyFactor` × the budget: that still catches a
- * real regression, and the message prints the budget and the load. With TG_STRICT_TIMING=1 (on a quiet machine)
+ * not turn red on a noisy neighbour, so by default the limit is `busyFactor` × the budget (more under heavy load,
+ * in proportion to it): that still catches a real regression, and the message prints the budget and the load. With TG_STRICT_TIMING=1 (on a quiet machine)
  * the budget itself is the limit. `npm run bench:pages` measures the same budgets on demand.
  */
 export function timeLimit(budget: number, busyFactor = 4): { limit: number; why: string } {
   const perCpu = loadavg()[0]! / Math.max(1, cpus().length);
   const load = `load ${perCpu.toFixed(2)} per CPU`;
+  // Time slices shrink as the run queue grows: past ~1.5 per CPU the allowance grows with the load.
+  const factor = Math.max(busyFactor, 1 + 2 * perCpu);
   return process.env.TG_STRICT_TIMING === '1'
     ? { limit: budget, why: `the budget ${budget} (TG_STRICT_TIMING=1; ${load})` }
-    : { limit: budget * busyFactor, why: `${busyFactor} × the budget ${budget} (${load}; TG_STRICT_TIMING=1 checks the budget itself)` };
+    : { limit: budget * factor, why: `${factor.toFixed(1)} × the budget ${budget} (${load}; TG_STRICT_TIMING=1 checks the budget itself)` };
 }
