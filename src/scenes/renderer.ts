@@ -23,6 +23,7 @@ class SharedRenderer {
   private width = 0;
   private height = 0;
   private pixelRatio = 0;
+  private drewLastFrame = false;
   /** Frames drawn (tests and benches read it). */
   frames = 0;
 
@@ -97,6 +98,7 @@ class SharedRenderer {
     // The drawing buffer is not preserved (the browser clears it after each composite), so every visible view is
     // drawn every frame; each view clears only its own scissor rectangle (a full-canvas clear is wasted work).
     gl.setScissorTest(true);
+    let drew = 0;
     for (const view of this.views) {
       const r = view.stage.getBoundingClientRect();
       if (r.width < 1 || r.height < 1 || r.bottom <= 0 || r.top >= h || r.right <= 0 || r.left >= w) continue;
@@ -106,8 +108,12 @@ class SharedRenderer {
       view.beforeRender(r.width, r.height);
       gl.clear(true, true, false);
       gl.render(view.scene, view.camera);
+      drew++;
     }
     gl.setScissorTest(false);
+    // A frame that draws nothing leaves the last image on screen: present an empty one once (figures scrolled away).
+    if (!drew && this.drewLastFrame) gl.clear(true, true, false);
+    this.drewLastFrame = drew > 0;
     this.frames++;
   };
 

@@ -16,6 +16,7 @@ import {
   type Frame,
   type Mat4,
   type Vec3,
+  type Vec4,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
 import { fmt, fmtDeg, h, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
@@ -210,7 +211,7 @@ export default defineFigure<State, Derived>({
     const theta = kit.label('θ', 'fg');
     scene.add(t.object, u.object, v.object, carried.object, ghost, f, arc.object);
     const flat = new Float64Array(ARC_POINTS * 3);
-    const corner4 = [F_CORNER[0], F_CORNER[1], F_CORNER[2], 1] as const;
+    const corner4: Vec4 = [F_CORNER[0], F_CORNER[1], F_CORNER[2], 1];
 
     return {
       scene,
@@ -227,8 +228,11 @@ export default defineFigure<State, Derived>({
         arc.object.visible = showArc && Math.abs(s.angle) > 1e-3;
         theta.visible = arc.object.visible;
         if (arc.object.visible) {
+          // One small rotation R(θ/48, v), applied 48 times, walks the corner along its circle.
+          const stepR = rotationAboutAxis(s.angle / (ARC_POINTS - 1), d.frame.v);
+          let p: Vec4 = corner4;
           for (let i = 0; i < ARC_POINTS; i++) {
-            const p = transform(rotationAboutAxis((s.angle * i) / (ARC_POINTS - 1), d.frame.v), corner4);
+            if (i > 0) p = transform(stepR, p);
             flat[3 * i] = p[0];
             flat[3 * i + 1] = p[1];
             flat[3 * i + 2] = p[2];
