@@ -20,6 +20,8 @@ const reducedMotion = () => typeof matchMedia === 'function' && matchMedia('(pre
 const darkQuery = typeof matchMedia === 'function' ? matchMedia('(prefers-color-scheme: dark)') : null;
 
 const DEG = Math.PI / 180;
+/** How often a stream of changes (a drag, Play) refreshes the panel's numbers: 5 a second. */
+const PANEL_MS = 200;
 
 export class TgFigure extends HTMLElement {
   static get observedAttributes(): string[] {
@@ -43,6 +45,8 @@ export class TgFigure extends HTMLElement {
   private def: FigureDefinition | null = null;
   private derived: unknown = null;
   private panel: FigurePanel<AnyState, unknown> | null = null;
+  private panelAt = -Infinity;
+  private panelTimer = 0;
   private mounted: MountedScene | null = null;
   private loading: Promise<void> | null = null;
   private near = false;
@@ -150,6 +154,8 @@ export class TgFigure extends HTMLElement {
     darkQuery?.removeEventListener('change', this.onThemeChange);
     this.themeObserver?.disconnect();
     this.stopPlaying();
+    clearTimeout(this.panelTimer);
+    this.panelTimer = 0;
     this.unmountScene();
     this.near = this.visible = false;
   }
@@ -242,7 +248,7 @@ export class TgFigure extends HTMLElement {
       }
       this.current = next;
       this.derived = derived;
-      this.render();
+      this.render(source);
     } else {
       this.current = next;
     }
@@ -254,10 +260,28 @@ export class TgFigure extends HTMLElement {
     return true;
   }
 
-  private render(): void {
-    this.panel?.update(this.current, this.derived);
+  /**
+   * The scene follows every change at once. The panel's numbers follow a stream of changes (a drag, Play) at most
+   * PANEL_MS apart, and always end on the last state: digits that change faster cannot be read, and each refresh is
+   * a layout and a paint of the panel in the frame the reader is dragging in. Any other change refreshes it now.
+   */
+  private render(source: Source = 'api'): void {
     this.mounted?.update(this.current, this.derived);
+    if (!this.panel) return;
+    const now = performance.now();
+    if ((source === 'pointer' || source === 'tick') && now - this.panelAt < PANEL_MS) {
+      if (!this.panelTimer) this.panelTimer = window.setTimeout(this.refreshPanel, PANEL_MS - (now - this.panelAt));
+      return;
+    }
+    this.refreshPanel();
   }
+
+  private readonly refreshPanel = (): void => {
+    clearTimeout(this.panelTimer);
+    this.panelTimer = 0;
+    this.panelAt = performance.now();
+    this.panel?.update(this.current, this.derived);
+  };
 
   private scheduleReflect(): void {
     clearTimeout(this.reflectTimer);

@@ -24,6 +24,8 @@ class SharedRenderer {
   private height = 0;
   private pixelRatio = 0;
   private drewLastFrame = false;
+  private readonly visible: RenderView[] = [];
+  private readonly rects: DOMRect[] = [];
   /** Frames drawn (tests and benches read it). */
   frames = 0;
 
@@ -97,19 +99,26 @@ class SharedRenderer {
     }
     // The drawing buffer is not preserved (the browser clears it after each composite), so every visible view is
     // drawn every frame; each view clears only its own scissor rectangle (a full-canvas clear is wasted work).
-    gl.setScissorTest(true);
-    let drew = 0;
+    // Read every rectangle before any view writes to the DOM (labels, handles): one style/layout pass, not one per view.
+    let n = 0;
     for (const view of this.views) {
       const r = view.stage.getBoundingClientRect();
       if (r.width < 1 || r.height < 1 || r.bottom <= 0 || r.top >= h || r.right <= 0 || r.left >= w) continue;
+      this.visible[n] = view;
+      this.rects[n++] = r;
+    }
+    gl.setScissorTest(true);
+    for (let i = 0; i < n; i++) {
+      const view = this.visible[i]!, r = this.rects[i]!;
       const bottom = h - r.bottom;
       gl.setViewport(r.left, bottom, r.width, r.height);
       gl.setScissor(r.left, bottom, r.width, r.height);
       view.beforeRender(r.width, r.height);
       gl.clear(true, true, false);
       gl.render(view.scene, view.camera);
-      drew++;
     }
+    const drew = n;
+    this.visible.length = this.rects.length = 0;
     gl.setScissorTest(false);
     // A frame that draws nothing leaves the last image on screen: present an empty one once (figures scrolled away).
     if (!drew && this.drewLastFrame) gl.clear(true, true, false);

@@ -24,6 +24,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { startStaticServer } from '../browser/server.ts';
+import { PEER_RATIO, peerDragCost } from '../browser/peer.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
@@ -124,7 +125,10 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
   for (const name of await page.evaluate(() => [...document.querySelectorAll('tg-figure')].map((f) => f.getAttribute('name')!))) {
     const sel = `tg-figure[name="${name}"]`;
     await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
-    await page.waitForFunction((s) => ['live', 'still', 'error'].includes((document.querySelector(s) as Fig).status), sel, { timeout: 60_000 }).catch(() => undefined);
+    await page.waitForFunction((s) => {
+      const f = document.querySelector(s) as Fig & { built: boolean };
+      return f.status === 'live' || f.status === 'error' || (f.status === 'still' && !f.built);
+    }, sel, { timeout: 60_000 }).catch(() => undefined);
     statuses[name] = await page.evaluate((s) => (document.querySelector(s) as Fig).status, sel);
   }
   await page.waitForLoadState('networkidle');
@@ -147,7 +151,7 @@ async function metrics(cdp: CDPSession): Promise<Metrics> {
 const pathPoint = (p: { x: number; y: number }, i: number): [number, number] => [p.x + 70 * Math.sin((2 * Math.PI * i) / 240), p.y + 45 * Math.sin((2 * Math.PI * i) / 170)];
 const frames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
-interface Drag { taskMsPerMove: number; cpuMsPerMove: number; scriptMsPerMove: number; layoutMsPerMove: number; styleMsPerMove: number; wallMsPerMove: number; handlerMedian: number; handlerP95: number; moves: number; longest: number }
+interface Drag { peerMsPerMove: number; taskMsPerMove: number; cpuMsPerMove: number; scriptMsPerMove: number; layoutMsPerMove: number; styleMsPerMove: number; wallMsPerMove: number; handlerMedian: number; handlerP95: number; moves: number; longest: number }
 interface Heap { after500: number; after5000: number; seconds: number }
 
 async function openFlagship(browser: Browser, url: string): Promise<{ page: Page; cdp: CDPSession; close(): Promise<void>; errors: string[] }> {
@@ -199,7 +203,13 @@ async function measureDrag(page: Page, cdp: CDPSession): Promise<Drag> {
     return { longest: g.__longest, n: s.length, median: s[Math.floor(s.length / 2)] ?? NaN, p95: s[Math.floor(s.length * 0.95)] ?? NaN };
   });
   const per = (k: keyof Metrics) => ((b[k] - a[k]) * 1000) / 300;
-  return { taskMsPerMove: per('TaskDuration'), cpuMsPerMove: per('ThreadTime'), scriptMsPerMove: per('ScriptDuration'), layoutMsPerMove: per('LayoutDuration'), styleMsPerMove: per('RecalcStyleDuration'), wallMsPerMove: per('Timestamp'), handlerMedian: m.median, handlerP95: m.p95, moves: m.n, longest: m.longest };
+  // The peer in the same run: one canvas of the stage's size and place, cleared on each of the same moves.
+  const box = await page.evaluate((s) => {
+    const r = document.querySelector(s)!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
+    return { x: r.left, y: r.top, width: r.width, height: r.height };
+  }, FIG);
+  const peer = await peerDragCost(page.context().browser()!, VIEWPORT, box, (i) => pathPoint(p, i));
+  return { peerMsPerMove: peer.taskMsPerMove, taskMsPerMove: per('TaskDuration'), cpuMsPerMove: per('ThreadTime'), scriptMsPerMove: per('ScriptDuration'), layoutMsPerMove: per('LayoutDuration'), styleMsPerMove: per('RecalcStyleDuration'), wallMsPerMove: per('Timestamp'), handlerMedian: m.median, handlerP95: m.p95, moves: m.n, longest: m.longest };
 }
 
 async function heapAfterGc(cdp: CDPSession): Promise<number> {
@@ -252,7 +262,16 @@ async function measureHeap(page: Page, cdp: CDPSession): Promise<Heap> {
 
 const CATEGORIES = ['performance', 'accessibility', 'best-practices', 'seo'] as const;
 type Category = (typeof CATEGORIES)[number];
-interface LhRun { scores: Record<Category, number | null>; fcp: number; lcp: number; tbt: number; cls: number; si: number; misses: string[]; warnings: string[] }
+interface LhRun { scores: Record<Category, number | null>; fcp: number; lcp: number; tbt: number; cls: number; si: number; misses: string[]; warnings: string[]; diagnostics: string }
+
+/** Where the main-thread time went, from the run's own diagnostics (weight-0 audits). */
+function diagnosticsOf(lhr: { audits: Record<string, { displayValue?: string; numericValue?: number; details?: unknown }> }): string {
+  const items = (id: string) => ((lhr.audits[id]?.details as { items?: Record<string, unknown>[] } | undefined)?.items ?? []);
+  const work = items('mainthread-work-breakdown').slice(0, 5).map((i) => `${String(i.groupLabel ?? i.group)} ${Math.round(Number(i.duration))} ms`).join(', ');
+  const boot = items('bootup-time').slice(0, 3).map((i) => `${String(i.url).split('/').pop()} ${Math.round(Number(i.total))} ms`).join(', ');
+  const tasks = items('long-tasks').slice(0, 4).map((i) => `${Math.round(Number(i.duration))} ms @${Math.round(Number(i.startTime))} (${String(i.url).split('/').pop() || 'page'})`).join(', ');
+  return `main thread ${lhr.audits['mainthread-work-breakdown']?.displayValue ?? '?'}: ${work}; scripts: ${boot}; DOM ${lhr.audits['dom-size']?.displayValue ?? '?'}; longest tasks: ${tasks}`;
+}
 
 async function launchForLighthouse(): Promise<{ port: number; proc: ChildProcess; profile: string }> {
   const profile = mkdtempSync(join(tmpdir(), 'tg-bench-lh-'));
@@ -311,6 +330,7 @@ async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: n
         si: num('speed-index'),
         misses,
         warnings: (lhr.runWarnings ?? []).map(String),
+        diagnostics: diagnosticsOf(lhr as unknown as Parameters<typeof diagnosticsOf>[0]),
       });
       log(`lighthouse ${preset} ${i + 1}/${runs} in ${((Date.now() - t0) / 1000).toFixed(0)} s: ${CATEGORIES.map((c) => `${c} ${fmtScore(out.at(-1)!.scores[c])}`).join(', ')}`);
     } catch (error) {
@@ -397,6 +417,7 @@ async function main(): Promise<void> {
       const f = await openFlagship(browser, url);
       const drag = await measureDrag(f.page, f.cdp);
       add('drag: main-thread ms per pointermove (TaskDuration ÷ 300)', drag.taskMsPerMove.toFixed(2), '≤ 2 ms', drag.taskMsPerMove <= 2);
+      add('drag: the peer (one stage-sized canvas cleared per move), same run', `${drag.peerMsPerMove.toFixed(2)} ms/move; the figure is ${(drag.taskMsPerMove / drag.peerMsPerMove).toFixed(2)} × it`, `≤ ${PEER_RATIO} × in npm test`, drag.taskMsPerMove <= PEER_RATIO * drag.peerMsPerMove);
       add('drag: pointermove handlers, median (p95) ms', `${drag.handlerMedian.toFixed(2)} (${drag.handlerP95.toFixed(2)})`, '≤ 2 ms', drag.handlerMedian <= 2);
       add('drag: main-thread CPU ms per move (ThreadTime ÷ 300)', drag.cpuMsPerMove.toFixed(2), '', null);
       add('drag: script / layout / style ms per move', `${drag.scriptMsPerMove.toFixed(2)} / ${drag.layoutMsPerMove.toFixed(2)} / ${drag.styleMsPerMove.toFixed(2)}`, '', null);
@@ -429,8 +450,9 @@ async function main(): Promise<void> {
         add(`Lighthouse ${preset}: ${c} (median of ${runs.length})`, `${fmtScore(med[c])}  [${runs.map((r) => fmtScore(r.scores[c])).join(', ')}]`, budget, budget ? med[c] >= want(c) : null);
       }
       add(`Lighthouse ${preset}: FCP / LCP / TBT / SI (median)`, `${(median(runs.map((r) => r.fcp)) / 1000).toFixed(1)} s / ${(median(runs.map((r) => r.lcp)) / 1000).toFixed(1)} s / ${median(runs.map((r) => r.tbt)).toFixed(0)} ms / ${(median(runs.map((r) => r.si)) / 1000).toFixed(1)} s`, '', null);
-      const misses = [...new Set(runs.flatMap((r) => r.misses))];
+      const misses = [...new Set(runs.flatMap((r) => r.misses.map((m) => m.replace(/ [\d.]+( \(.*\))?$/, ''))))];
       if (misses.length) notes.push(`Lighthouse ${preset}, audits below 1 in some run: ${misses.join('; ')}`);
+      notes.push(`Lighthouse ${preset}, where the time went (last run): ${runs.at(-1)!.diagnostics}`);
       const warnings = [...new Set(runs.flatMap((r) => r.warnings))];
       if (warnings.length) notes.push(`Lighthouse ${preset} warnings: ${warnings.join(' | ').slice(0, 600)}`);
     }

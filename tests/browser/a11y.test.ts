@@ -73,7 +73,10 @@ async function mountEveryFigure(page: Page): Promise<Record<string, string>> {
   for (const name of names) {
     const sel = `tg-figure[name="${name}"]`;
     await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
-    await page.waitForFunction((s) => ['live', 'still', 'error'].includes((document.querySelector(s) as Fig).status), sel, { timeout: 30_000 });
+    await page.waitForFunction((s) => {
+      const f = document.querySelector(s) as Fig & { built: boolean };
+      return f.status === 'live' || f.status === 'error' || (f.status === 'still' && !f.built);
+    }, sel, { timeout: 30_000 });
     statuses[name] = await page.evaluate((s) => (document.querySelector(s) as Fig).status, sel);
   }
   await page.evaluate(() => window.scrollTo(0, 0));

@@ -6,6 +6,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium, timeLimit } from './harness.ts';
+import { peerDragCost, peerLimit } from './peer.ts';
 
 const DIST = inject('distDir'); // what global-setup built
 
@@ -20,12 +21,15 @@ async function metric(cdp: CDPSession, name: string): Promise<number> {
   return metrics.find((m) => m.name === name)!.value;
 }
 
-/** Moves the mouse n times around a small circle about (cx, cy) (the axis tip stays on the front of the sphere). */
+/** The i-th point of a small circle about (cx, cy), 60 points a turn (the axis tip stays on the front of the sphere). */
+const onCircle = (cx: number, cy: number, i: number): [number, number] => {
+  const a = (i / 60) * 2 * Math.PI;
+  return [cx + 30 * Math.cos(a), cy + 30 * Math.sin(a)];
+};
+
+/** Moves the mouse n times around that circle. */
 async function circle(page: Page, cx: number, cy: number, n: number, offset = 0): Promise<void> {
-  for (let i = 0; i < n; i++) {
-    const a = ((i + offset) / 60) * 2 * Math.PI;
-    await page.mouse.move(cx + 30 * Math.cos(a), cy + 30 * Math.sin(a));
-  }
+  for (let i = 0; i < n; i++) await page.mouse.move(...onCircle(cx, cy, i + offset));
 }
 
 describe('arbitrary-axis budgets', () => {
@@ -71,9 +75,18 @@ describe('arbitrary-axis budgets', () => {
     const long = await page.evaluate(() => (window as unknown as { __long: number[] }).__long);
     const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const frames = await page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
-    console.log(`[flagship] main-thread time per pointermove: ${perMoveMs.toFixed(3)} ms; long tasks: ${JSON.stringify(long)}; frames so far ${frames}`);
+    await page.mouse.up();
+    const box = await page.evaluate(() => {
+      const r = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
+      return { x: r.left, y: r.top, width: r.width, height: r.height };
+    });
+    const peer = await peerDragCost(browser, { width: 1000, height: 900 }, box, (i) => onCircle(start.x, start.y, i));
+    const at = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down(); // hold the handle again for the heap test
+    console.log(`[flagship] main-thread time per pointermove: ${perMoveMs.toFixed(3)} ms, ${(perMoveMs / peer.taskMsPerMove).toFixed(2)} × the peer's ${peer.taskMsPerMove.toFixed(3)} ms; long tasks: ${JSON.stringify(long)}; frames so far ${frames}`);
     expect(axis1).not.toEqual(axis0);
-    const perMove = timeLimit(2), longTask = timeLimit(50);
+    const perMove = peerLimit(2, peer), longTask = timeLimit(50);
     expect(perMoveMs, `main-thread ms per pointermove, limit ${perMove.why}`).toBeLessThanOrEqual(perMove.limit);
     expect(Math.max(0, ...long), `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
   });

@@ -8,6 +8,7 @@ import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { determinant4, frameMatrix, multiply, orthonormalFrame, transpose4, type Mat4, type Vec3 } from '../../src/math/index.ts';
 import { launchChromium, openPage, timeLimit, type WatchedPage } from './harness.ts';
+import { peerDragCost, peerLimit } from './peer.ts';
 
 const MB = 1024 * 1024;
 interface Fig extends HTMLElement {
@@ -100,7 +101,7 @@ async function expectFrameOrthonormal(where: string): Promise<void> {
   const e = frameError(s.axis);
   expect(e.orth, `${where}: max |RᵀR − I| from src/math`).toBeLessThanOrEqual(2e-15);
   expect(e.det, `${where}: |det R − 1| from src/math`).toBeLessThanOrEqual(2e-15);
-  await page.waitForTimeout(50);
+  await page.waitForTimeout(300); // the panel follows a drag 5 times a second and always ends on the last state
   const shown = await shownChecks();
   expect(shown.cells).toHaveLength(16);
   shown.cells.forEach((c, i) => expect(Math.abs(c - e.R[i]!), `${where}: R cell ${i} shown`).toBeLessThanOrEqual(0.005 + 1e-9));
@@ -289,7 +290,13 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     expect(m.n).toBeGreaterThanOrEqual(300);
     await expectFrameOrthonormal('after the 300-move drag');
     expect(m.median, 'input handler, median per pointermove (ms)').toBeLessThanOrEqual(2);
-    const perMove = timeLimit(2), longTask = timeLimit(50);
+    const box = await page.evaluate(() => {
+      const r = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
+      return { x: r.left, y: r.top, width: r.width, height: r.height };
+    });
+    const peer = await peerDragCost(browser, { width: 800, height: 1000 }, box, (i) => pathPoint(p, i));
+    console.log(`[soak] the peer (one stage-sized canvas cleared per move): ${peer.taskMsPerMove.toFixed(2)} ms/move; the figure takes ${(per('TaskDuration') / peer.taskMsPerMove).toFixed(2)} × that`);
+    const perMove = peerLimit(2, peer), longTask = timeLimit(50);
     expect(per('TaskDuration'), `main-thread ms per pointermove (TaskDuration ÷ 300), limit ${perMove.why}`).toBeLessThanOrEqual(perMove.limit);
     expect(m.longest, `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
   }, 300_000);
