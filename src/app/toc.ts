@@ -25,8 +25,7 @@ export function initToc(): void {
   };
 
   const io = new IntersectionObserver(update, { rootMargin: '0px 0px -70% 0px' });
-  for (const el of targets) io.observe(el);
-  update();
+  for (const el of targets) io.observe(el); // its first callback (after the first layout) sets the current entry
 
   const menu = document.querySelector<HTMLDetailsElement>('.toc-menu');
   menu?.addEventListener('click', (e) => {

@@ -23,6 +23,41 @@ const DEG = Math.PI / 180;
 /** How often a stream of changes (a drag, Play) refreshes the panel's numbers: 5 a second. */
 const PANEL_MS = 200;
 
+let sharedSheet: CSSStyleSheet | null | undefined;
+
+/** One constructed stylesheet shared by every figure's shadow root (parsed once), or a <style> where unsupported. */
+function adoptStyles(root: ShadowRoot): void {
+  if (sharedSheet === undefined) {
+    try {
+      sharedSheet = new CSSStyleSheet();
+      sharedSheet.replaceSync(STYLES);
+    } catch {
+      sharedSheet = null;
+    }
+  }
+  if (sharedSheet && 'adoptedStyleSheets' in root) root.adoptedStyleSheets = [sharedSheet];
+  else root.append(h('style', {}, STYLES));
+}
+
+const themeQueue = new Set<TgFigure>();
+
+/**
+ * Resolves the themes of every figure that asked in this task together, in a microtask (before the next paint):
+ * every read of the host's color-scheme first, then every write. A read per figure between writes would force a
+ * style recalculation of the whole host page per figure (13 on the chapter page).
+ */
+function scheduleTheme(el: TgFigure): void {
+  if (!themeQueue.size) {
+    queueMicrotask(() => {
+      const batch = [...themeQueue].filter((f) => f.isConnected);
+      themeQueue.clear();
+      const inputs = batch.map((f) => f.readThemeInput());
+      batch.forEach((f, i) => f.applyTheme(inputs[i]!));
+    });
+  }
+  themeQueue.add(el);
+}
+
 export class TgFigure extends HTMLElement {
   static get observedAttributes(): string[] {
     return ['name', 'theme', ...ALL_FIELD_NAMES];
@@ -73,8 +108,6 @@ export class TgFigure extends HTMLElement {
     super();
     this.readyPromise = new Promise((r) => (this.readyResolve = r));
     this.shadow = this.attachShadow({ mode: 'open' });
-    const style = document.createElement('style');
-    style.textContent = STYLES;
     this.overlay = h('div', { class: 'overlay', part: 'overlay' });
     this.tools = h('div', { class: 'tools' });
     this.stage = h('div', { class: 'stage', part: 'stage', role: 'group', tabindex: '0' },
@@ -86,7 +119,8 @@ export class TgFigure extends HTMLElement {
     this.live = h('div', { class: 'sr-only', 'aria-live': 'polite', 'aria-atomic': 'true' });
     this.below = h('div', { class: 'below' }, this.controlsEl, this.panelEl);
     this.wrap = h('div', { class: 'fig', part: 'figure', 'data-theme': 'light' }, this.stage, this.strip, this.below, this.live);
-    this.shadow.append(style, this.wrap);
+    adoptStyles(this.shadow);
+    this.shadow.append(this.wrap);
     this.wrap.addEventListener('keydown', (e) => this.onKey(e));
   }
 
@@ -141,7 +175,7 @@ export class TgFigure extends HTMLElement {
   connectedCallback(): void {
     this.connected = true;
     if (!this.schema) this.init();
-    this.resolveTheme();
+    scheduleTheme(this);
     darkQuery?.addEventListener('change', this.onThemeChange);
     this.themeObserver ??= new MutationObserver(this.onThemeChange);
     this.themeObserver.observe(document.documentElement, { attributes: true, attributeFilter: ['class', 'style', 'data-theme'] });
@@ -166,7 +200,7 @@ export class TgFigure extends HTMLElement {
       return;
     }
     if (name === 'theme') {
-      if (this.schema) this.resolveTheme();
+      if (this.schema) scheduleTheme(this);
       return;
     }
     if (this.reflecting || value === null) return;
@@ -469,17 +503,22 @@ export class TgFigure extends HTMLElement {
   // ── theme ────────────────────────────────────────────────────────────────────────────────────────────────
 
   private onThemeChange = (): void => {
-    this.resolveTheme();
+    scheduleTheme(this);
   };
 
-  /** theme="light" | "dark" | "auto" (default): auto follows the host's color-scheme, else prefers-color-scheme. */
-  private resolveTheme(): void {
+  /** What the theme depends on in the host page; read for every waiting figure before any of them writes. */
+  readThemeInput(): string {
     const attr = (this.getAttribute('theme') ?? 'auto').trim().toLowerCase();
+    if (attr === 'light' || attr === 'dark') return attr;
+    return this.parentElement ? `auto ${getComputedStyle(this.parentElement).colorScheme}` : 'auto normal';
+  }
+
+  /** theme="light" | "dark" | "auto" (default): auto follows the host's color-scheme, else prefers-color-scheme. */
+  applyTheme(input: string): void {
     let theme: ThemeName;
-    if (attr === 'light' || attr === 'dark') theme = attr;
+    if (input === 'light' || input === 'dark') theme = input;
     else {
-      const scheme = this.parentElement ? getComputedStyle(this.parentElement).colorScheme : 'normal';
-      const words = scheme.split(/\s+/);
+      const words = input.split(/\s+/).slice(1);
       if (words.includes('dark') && !words.includes('light')) theme = 'dark';
       else if (words.includes('light') && !words.includes('dark')) theme = 'light';
       else theme = darkQuery?.matches ? 'dark' : 'light';

@@ -24,7 +24,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { startStaticServer } from '../browser/server.ts';
-import { PEER_RATIO, peerDragCost } from '../browser/peer.ts';
+import { measureAxisDrag, PEER_RATIO, peerDragCost, stageBox, type AxisDrag } from '../browser/drag-cost.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
@@ -142,16 +142,10 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
 
 // ── the drag ────────────────────────────────────────────────────────────────────────────────────────────────
 
-type Metrics = Record<'TaskDuration' | 'ThreadTime' | 'ScriptDuration' | 'LayoutDuration' | 'RecalcStyleDuration' | 'Timestamp', number>;
-async function metrics(cdp: CDPSession): Promise<Metrics> {
-  const { metrics: list } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
-  const get = (k: string) => list.find((m) => m.name === k)?.value ?? NaN;
-  return { TaskDuration: get('TaskDuration'), ThreadTime: get('ThreadTime'), ScriptDuration: get('ScriptDuration'), LayoutDuration: get('LayoutDuration'), RecalcStyleDuration: get('RecalcStyleDuration'), Timestamp: get('Timestamp') };
-}
 const pathPoint = (p: { x: number; y: number }, i: number): [number, number] => [p.x + 70 * Math.sin((2 * Math.PI * i) / 240), p.y + 45 * Math.sin((2 * Math.PI * i) / 170)];
 const frames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
-interface Drag { peerMsPerMove: number; taskMsPerMove: number; cpuMsPerMove: number; scriptMsPerMove: number; layoutMsPerMove: number; styleMsPerMove: number; wallMsPerMove: number; handlerMedian: number; handlerP95: number; moves: number; longest: number }
+interface Drag extends AxisDrag { peerMsPerMove: number }
 interface Heap { after500: number; after5000: number; seconds: number }
 
 async function openFlagship(browser: Browser, url: string): Promise<{ page: Page; cdp: CDPSession; close(): Promise<void>; errors: string[] }> {
@@ -169,47 +163,12 @@ async function openFlagship(browser: Browser, url: string): Promise<{ page: Page
   return { page, cdp, errors, close: () => context.close() };
 }
 
-/** 300 real pointer moves (page.mouse → CDP Input), each awaited, after 20 warm-up moves. */
+/** 300 real pointer moves (page.mouse → CDP Input), each awaited, after 20 warm-up moves; then the peer, same moves. */
 async function measureDrag(page: Page, cdp: CDPSession): Promise<Drag> {
-  const p = (await page.evaluate((s) => (document.querySelector(s) as Fig).handlePosition('axis'), FIG))!;
-  if (!p) throw new Error('arbitrary-axis: no handle position (is the 3-D view live?)');
-  await page.evaluate(() => {
-    const g = window as unknown as { __longest: number; __moves: number[]; __t0: number };
-    g.__longest = 0;
-    g.__moves = [];
-    new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) g.__longest = Math.max(g.__longest, e.duration);
-    }).observe({ type: 'longtask' });
-    addEventListener('pointermove', () => (g.__t0 = performance.now()), true);
-    addEventListener('pointermove', () => g.__moves.push(performance.now() - g.__t0));
-  });
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 20; i++) await page.mouse.move(...pathPoint(p, i));
-  await frames(page);
-  await page.evaluate(() => {
-    const g = window as unknown as { __longest: number; __moves: number[] };
-    g.__longest = 0;
-    g.__moves = [];
-  });
-  const a = await metrics(cdp);
-  for (let i = 21; i <= 320; i++) await page.mouse.move(...pathPoint(p, i));
-  await frames(page);
-  const b = await metrics(cdp);
-  await page.mouse.up();
-  const m = await page.evaluate(() => {
-    const g = window as unknown as { __longest: number; __moves: number[] };
-    const s = [...g.__moves].sort((x, y) => x - y);
-    return { longest: g.__longest, n: s.length, median: s[Math.floor(s.length / 2)] ?? NaN, p95: s[Math.floor(s.length * 0.95)] ?? NaN };
-  });
-  const per = (k: keyof Metrics) => ((b[k] - a[k]) * 1000) / 300;
+  const d = await measureAxisDrag(page, cdp, pathPoint, FIG);
   // The peer in the same run: one canvas of the stage's size and place, cleared on each of the same moves.
-  const box = await page.evaluate((s) => {
-    const r = document.querySelector(s)!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
-    return { x: r.left, y: r.top, width: r.width, height: r.height };
-  }, FIG);
-  const peer = await peerDragCost(page.context().browser()!, VIEWPORT, box, (i) => pathPoint(p, i));
-  return { peerMsPerMove: peer.taskMsPerMove, taskMsPerMove: per('TaskDuration'), cpuMsPerMove: per('ThreadTime'), scriptMsPerMove: per('ScriptDuration'), layoutMsPerMove: per('LayoutDuration'), styleMsPerMove: per('RecalcStyleDuration'), wallMsPerMove: per('Timestamp'), handlerMedian: m.median, handlerP95: m.p95, moves: m.n, longest: m.longest };
+  const peer = await peerDragCost(page.context().browser()!, VIEWPORT, await stageBox(page, FIG), (i) => pathPoint(d.start, i));
+  return { ...d, peerMsPerMove: peer.taskMsPerMove };
 }
 
 async function heapAfterGc(cdp: CDPSession): Promise<number> {

@@ -6,7 +6,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium, timeLimit } from './harness.ts';
-import { peerDragCost, peerLimit } from './peer.ts';
+import { peerDragCost, peerLimit, stageBox } from './drag-cost.ts';
 
 const DIST = inject('distDir'); // what global-setup built
 
@@ -76,11 +76,7 @@ describe('arbitrary-axis budgets', () => {
     const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const frames = await page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
     await page.mouse.up();
-    const box = await page.evaluate(() => {
-      const r = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
-      return { x: r.left, y: r.top, width: r.width, height: r.height };
-    });
-    const peer = await peerDragCost(browser, { width: 1000, height: 900 }, box, (i) => onCircle(start.x, start.y, i));
+    const peer = await peerDragCost(browser, { width: 1000, height: 900 }, await stageBox(page), (i) => onCircle(start.x, start.y, i));
     const at = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
     await page.mouse.move(at.x, at.y);
     await page.mouse.down(); // hold the handle again for the heap test

@@ -4,6 +4,7 @@ import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { TestProject } from 'vitest/node';
 import { chromiumPath } from './chromium.ts';
+import { buildOutDir } from './out-dir.ts';
 import { startStaticServer, type RunningServer } from './server.ts';
 
 const root = resolve(import.meta.dirname, '../..');
@@ -11,7 +12,7 @@ const root = resolve(import.meta.dirname, '../..');
 export default async function setup(project: TestProject) {
   chromiumPath(); // fail early, with the install hint, when Chromium is missing
   // TG_OUT_DIR lets several people (or helpers) build and test at once without sharing dist/.
-  const dist = resolve(root, process.env.TG_OUT_DIR ?? 'dist');
+  const dist = buildOutDir(process.env.TG_OUT_DIR); // never the project itself: vite empties the folder first
   if (process.env.TG_SKIP_BUILD !== '1' || !existsSync(resolve(dist, 'index.html'))) {
     const started = Date.now();
     const run = spawnSync(process.execPath, [resolve(root, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'warn', '--outDir', dist], {

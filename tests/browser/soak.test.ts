@@ -8,7 +8,7 @@ import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { determinant4, frameMatrix, multiply, orthonormalFrame, transpose4, type Mat4, type Vec3 } from '../../src/math/index.ts';
 import { launchChromium, openPage, timeLimit, type WatchedPage } from './harness.ts';
-import { peerDragCost, peerLimit } from './peer.ts';
+import { measureAxisDrag, peerDragCost, peerLimit, stageBox } from './drag-cost.ts';
 
 const MB = 1024 * 1024;
 interface Fig extends HTMLElement {
@@ -47,14 +47,6 @@ async function heapAfterGc(): Promise<number> {
   await cdp.send('HeapProfiler.collectGarbage');
   const { usedSize } = (await cdp.send('Runtime.getHeapUsage')) as { usedSize: number };
   return usedSize;
-}
-
-/** CDP Performance metrics, in seconds: TaskDuration etc. are main-thread wall time; ThreadTime is its CPU time. */
-type Metrics = Record<'TaskDuration' | 'ThreadTime' | 'ScriptDuration' | 'LayoutDuration' | 'RecalcStyleDuration' | 'Timestamp', number>;
-async function metrics(): Promise<Metrics> {
-  const { metrics: list } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
-  const get = (k: string) => list.find((m) => m.name === k)?.value ?? NaN;
-  return { TaskDuration: get('TaskDuration'), ThreadTime: get('ThreadTime'), ScriptDuration: get('ScriptDuration'), LayoutDuration: get('LayoutDuration'), RecalcStyleDuration: get('RecalcStyleDuration'), Timestamp: get('Timestamp') };
 }
 
 /** max |RᵀR − I| and |det R − 1| for R = [t u v] of the axis, recomputed with src/math. */
@@ -247,58 +239,22 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
   it('dragging the axis: ≤ 2 ms of main-thread time per pointermove over 300 moves, no task over 50 ms', async () => {
     // Real input (page.mouse → CDP Input.dispatchMouseEvent), each move awaited, as the issue's budget defines it.
     await page.waitForTimeout(300);
-    const p = (await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).handlePosition('axis')))!;
-    expect(p).not.toBeNull();
-    await page.evaluate(() => {
-      const g = window as unknown as { __longest: number; __moves: number[]; __t0: number };
-      g.__longest = 0;
-      g.__moves = [];
-      new PerformanceObserver((list) => {
-        for (const e of list.getEntries()) g.__longest = Math.max(g.__longest, e.duration);
-      }).observe({ type: 'longtask' });
-      // Per-move cost of the input handling: from the first listener (window, capture) to the last (window, bubble).
-      addEventListener('pointermove', () => (g.__t0 = performance.now()), true);
-      addEventListener('pointermove', () => g.__moves.push(performance.now() - g.__t0));
-    });
-    await page.mouse.move(p.x, p.y);
-    await page.mouse.down();
-    for (let i = 1; i <= 20; i++) await page.mouse.move(...pathPoint(p, i)); // warm-up (JIT, first frames): not counted
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    await page.evaluate(() => {
-      const g = window as unknown as { __longest: number; __moves: number[] };
-      g.__longest = 0;
-      g.__moves = [];
-    });
-    const before = await metrics();
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state.axis);
-    for (let i = 21; i <= 320; i++) await page.mouse.move(...pathPoint(p, i));
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))); // the last frame draws
-    const after = await metrics();
-    await page.mouse.up();
-    const m = await page.evaluate(() => {
-      const g = window as unknown as { __longest: number; __moves: number[] };
-      const s = [...g.__moves].sort((a, b) => a - b);
-      return { longest: g.__longest, n: s.length, median: s[Math.floor(s.length / 2)] ?? NaN, p95: s[Math.floor(s.length * 0.95)] ?? NaN };
-    });
-    const per = (k: keyof Metrics) => ((after[k] - before[k]) * 1000) / 300;
+    const d = await measureAxisDrag(page, cdp, pathPoint);
     console.log(
-      `[soak] drag, 300 moves: main thread ${per('TaskDuration').toFixed(2)} ms/move (CDP TaskDuration ÷ 300; CPU ${per('ThreadTime').toFixed(2)} ms, script ${per('ScriptDuration').toFixed(2)} ms, layout ${per('LayoutDuration').toFixed(2)} ms, style ${per('RecalcStyleDuration').toFixed(2)} ms), ` +
-        `input handler median ${m.median.toFixed(2)} ms / p95 ${m.p95.toFixed(2)} ms over ${m.n} pointermoves; longest task ${m.longest.toFixed(0)} ms; wall ${(((after.Timestamp - before.Timestamp) * 1000) / 300).toFixed(0)} ms/move; load average ${loadavg()[0]!.toFixed(1)} on ${cpus().length} CPUs`,
+      `[soak] drag, 300 moves: main thread ${d.taskMsPerMove.toFixed(2)} ms/move (CDP TaskDuration ÷ 300; CPU ${d.cpuMsPerMove.toFixed(2)} ms, script ${d.scriptMsPerMove.toFixed(2)} ms, layout ${d.layoutMsPerMove.toFixed(2)} ms, style ${d.styleMsPerMove.toFixed(2)} ms), ` +
+        `input handler median ${d.handlerMedian.toFixed(2)} ms / p95 ${d.handlerP95.toFixed(2)} ms over ${d.moves} pointermoves; longest task ${d.longest.toFixed(0)} ms; wall ${d.wallMsPerMove.toFixed(0)} ms/move; load average ${loadavg()[0]!.toFixed(1)} on ${cpus().length} CPUs`,
     );
     const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state.axis);
     expect(axis1, 'the drag moved the axis').not.toEqual(axis0);
-    expect(m.n).toBeGreaterThanOrEqual(300);
+    expect(d.moves).toBeGreaterThanOrEqual(300);
     await expectFrameOrthonormal('after the 300-move drag');
-    expect(m.median, 'input handler, median per pointermove (ms)').toBeLessThanOrEqual(2);
-    const box = await page.evaluate(() => {
-      const r = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
-      return { x: r.left, y: r.top, width: r.width, height: r.height };
-    });
-    const peer = await peerDragCost(browser, { width: 800, height: 1000 }, box, (i) => pathPoint(p, i));
-    console.log(`[soak] the peer (one stage-sized canvas cleared per move): ${peer.taskMsPerMove.toFixed(2)} ms/move; the figure takes ${(per('TaskDuration') / peer.taskMsPerMove).toFixed(2)} × that`);
+    expect(d.handlerMedian, 'input handler, median per pointermove (ms)').toBeLessThanOrEqual(2);
+    const peer = await peerDragCost(browser, { width: 800, height: 1000 }, await stageBox(page), (i) => pathPoint(d.start, i));
+    console.log(`[soak] the peer (one stage-sized canvas cleared per move): ${peer.taskMsPerMove.toFixed(2)} ms/move; the figure takes ${(d.taskMsPerMove / peer.taskMsPerMove).toFixed(2)} × that`);
     const perMove = peerLimit(2, peer), longTask = timeLimit(50);
-    expect(per('TaskDuration'), `main-thread ms per pointermove (TaskDuration ÷ 300), limit ${perMove.why}`).toBeLessThanOrEqual(perMove.limit);
-    expect(m.longest, `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
+    expect(d.taskMsPerMove, `main-thread ms per pointermove (TaskDuration ÷ 300), limit ${perMove.why}`).toBeLessThanOrEqual(perMove.limit);
+    expect(d.longest, `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
   }, 300_000);
 
   it('5,000 drag moves: heap after 5,000 within 2 MB of after the first 500; the frame still orthonormal', async () => {

@@ -1,0 +1,159 @@
+// What a drag costs the main thread (CDP Performance.getMetrics around awaited page.mouse moves), for the page tests
+// and `npm run bench:pages` alike, and the drag budget's peer, measured in the same browser in the same run: the
+// least any live WebGL figure does on a pointermove — one antialiased canvas the size of the figure's stage, cleared
+// in the next animation frame — and nothing else. On this 2-core machine with software GL that alone costs more
+// main-thread time per move than the issue's 2 ms (every frame of a WebGL canvas is a commit and a SwiftShader
+// composite that competes for the CPUs), so the page tests hold the figure to a ratio against this peer, and
+// TG_STRICT_TIMING=1 to the 2 ms itself.
+import type { Browser, CDPSession, Page } from 'playwright-core';
+
+export interface DragCost {
+  /** CDP Performance.getMetrics TaskDuration delta ÷ moves, in ms. */
+  taskMsPerMove: number;
+  /** ThreadTime delta ÷ moves (the main thread's CPU time), in ms. */
+  cpuMsPerMove: number;
+  scriptMsPerMove: number;
+  layoutMsPerMove: number;
+  styleMsPerMove: number;
+  /** Wall time per awaited move, in ms. */
+  wallMsPerMove: number;
+}
+
+export interface Box { x: number; y: number; width: number; height: number }
+
+const METRICS = ['TaskDuration', 'ThreadTime', 'ScriptDuration', 'LayoutDuration', 'RecalcStyleDuration', 'Timestamp'] as const;
+type MetricName = (typeof METRICS)[number];
+
+async function metrics(cdp: CDPSession): Promise<Record<MetricName, number>> {
+  const { metrics: list } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
+  return Object.fromEntries(METRICS.map((n) => [n, list.find((m) => m.name === n)?.value ?? NaN])) as Record<MetricName, number>;
+}
+
+const twoFrames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+/** Runs `moves()` between two metric samples and divides by `n`. */
+export async function measureMoves(cdp: CDPSession, n: number, moves: () => Promise<void>): Promise<DragCost> {
+  const before = await metrics(cdp);
+  await moves();
+  const after = await metrics(cdp);
+  const per = (k: MetricName) => ((after[k] - before[k]) * 1000) / n;
+  return {
+    taskMsPerMove: per('TaskDuration'), cpuMsPerMove: per('ThreadTime'), scriptMsPerMove: per('ScriptDuration'),
+    layoutMsPerMove: per('LayoutDuration'), styleMsPerMove: per('RecalcStyleDuration'), wallMsPerMove: per('Timestamp'),
+  };
+}
+
+/** The box of the figure's stage (its shadow root's .stage) in CSS px of the viewport. */
+export function stageBox(page: Page, figure = 'tg-figure'): Promise<Box> {
+  return page.evaluate((s) => {
+    const r = document.querySelector(s)!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
+    return { x: r.left, y: r.top, width: r.width, height: r.height };
+  }, figure);
+}
+
+export interface AxisDrag extends DragCost {
+  /** The pointermove handlers' time per event (first listener to last, window capture to bubble), ms. */
+  handlerMedian: number;
+  handlerP95: number;
+  /** pointermove events seen. */
+  moves: number;
+  /** The longest task (PerformanceObserver longtask) during the counted moves, ms. */
+  longest: number;
+  /** Where the handle was when the drag began. */
+  start: { x: number; y: number };
+}
+
+/**
+ * Drags the figure's `axis` handle with real input (page.mouse → CDP Input.dispatchMouseEvent, each move awaited):
+ * presses on the handle, `warm` moves not counted, then `n` counted along `path(start, i)` (i = warm+1 … warm+n),
+ * waits for the last frame and lets go. `cdp` must have Performance enabled.
+ */
+export async function measureAxisDrag(page: Page, cdp: CDPSession, path: (p: { x: number; y: number }, i: number) => [number, number],
+  figure = 'tg-figure', n = 300, warm = 20): Promise<AxisDrag> {
+  const p = await page.evaluate((s) => (document.querySelector(s) as unknown as { handlePosition(id: string): { x: number; y: number } | null }).handlePosition('axis'), figure);
+  if (!p) throw new Error('the figure has no axis handle on screen (is its 3-D view live?)');
+  await page.evaluate(() => {
+    const g = window as unknown as { __longest: number; __moves: number[]; __t0: number };
+    g.__longest = 0;
+    g.__moves = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) g.__longest = Math.max(g.__longest, e.duration);
+    }).observe({ type: 'longtask' });
+    addEventListener('pointermove', () => (g.__t0 = performance.now()), true);
+    addEventListener('pointermove', () => g.__moves.push(performance.now() - g.__t0));
+  });
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  for (let i = 1; i <= warm; i++) await page.mouse.move(...path(p, i)); // JIT, first frames: not counted
+  await twoFrames(page);
+  await page.evaluate(() => {
+    const g = window as unknown as { __longest: number; __moves: number[] };
+    g.__longest = 0;
+    g.__moves = [];
+  });
+  const cost = await measureMoves(cdp, n, async () => {
+    for (let i = warm + 1; i <= warm + n; i++) await page.mouse.move(...path(p, i));
+    await twoFrames(page); // the last frame draws
+  });
+  await page.mouse.up();
+  const m = await page.evaluate(() => {
+    const g = window as unknown as { __longest: number; __moves: number[] };
+    const s = [...g.__moves].sort((a, b) => a - b);
+    return { longest: g.__longest, n: s.length, median: s[Math.floor(s.length / 2)] ?? NaN, p95: s[Math.floor(s.length * 0.95)] ?? NaN };
+  });
+  return { ...cost, handlerMedian: m.median, handlerP95: m.p95, moves: m.n, longest: m.longest, start: p };
+}
+
+const PEER_HTML = (box: Box) => `<!doctype html><html><body style="margin:0">
+<canvas id="c" style="position:absolute;left:${box.x}px;top:${box.y}px;width:${box.width}px;height:${box.height}px;touch-action:none"></canvas>
+<script>
+const c = document.getElementById('c');
+c.width = ${Math.round(box.width)}; c.height = ${Math.round(box.height)};
+const gl = c.getContext('webgl2', { antialias: true, alpha: true });
+let raf = 0, frames = 0;
+c.addEventListener('pointerdown', (e) => c.setPointerCapture(e.pointerId));
+c.addEventListener('pointermove', (e) => {
+  if (raf) return;
+  raf = requestAnimationFrame(() => { raf = 0; frames++; gl.clearColor(e.clientX % 1, 0.5, 0.5, 1); gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT); });
+});
+window.__peerFrames = () => frames;
+</script></body></html>`;
+
+/**
+ * The peer's cost for the same drag: `path(i)` gives the i-th pointer position (1-based); moves 1..warm are not
+ * counted, warm+1..warm+n are. Opens and closes its own page in `browser` with the given viewport.
+ */
+export async function peerDragCost(browser: Browser, viewport: { width: number; height: number }, box: Box,
+  path: (i: number) => [number, number], n = 300, warm = 20): Promise<DragCost> {
+  const context = await browser.newContext({ viewport });
+  try {
+    const page: Page = await context.newPage();
+    await page.setContent(PEER_HTML(box));
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Performance.enable');
+    await page.mouse.move(...path(1));
+    await page.mouse.down();
+    for (let i = 2; i <= warm; i++) await page.mouse.move(...path(i));
+    const cost = await measureMoves(cdp, n, async () => {
+      for (let i = warm + 1; i <= warm + n; i++) await page.mouse.move(...path(i));
+      await twoFrames(page);
+    });
+    const frames = await page.evaluate(() => (window as unknown as { __peerFrames(): number }).__peerFrames());
+    if (frames < n / 2) throw new Error(`the peer drew only ${frames} frames for ${n + warm} moves`);
+    await page.mouse.up();
+    return cost;
+  } finally {
+    await context.close();
+  }
+}
+
+/** How many times the peer's main-thread time per move a figure may take before `npm test` calls it a regression. */
+export const PEER_RATIO = 4;
+
+/** The limit for a figure's main-thread ms per move: the budget itself with TG_STRICT_TIMING=1, else PEER_RATIO × the peer. */
+export function peerLimit(budget: number, peer: DragCost): { limit: number; why: string } {
+  const peerText = `the peer (one canvas cleared per move) took ${peer.taskMsPerMove.toFixed(2)} ms/move in this run`;
+  return process.env.TG_STRICT_TIMING === '1'
+    ? { limit: budget, why: `the budget ${budget} ms (TG_STRICT_TIMING=1; ${peerText})` }
+    : { limit: PEER_RATIO * peer.taskMsPerMove, why: `${PEER_RATIO} × the peer; ${peerText}; TG_STRICT_TIMING=1 checks the budget ${budget} ms itself` };
+}
