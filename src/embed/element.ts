@@ -23,22 +23,6 @@ const DEG = Math.PI / 180;
 /** How often a stream of changes (a drag, Play) refreshes the panel's numbers: 5 a second. */
 const PANEL_MS = 200;
 
-let sharedSheet: CSSStyleSheet | null | undefined;
-
-/** One constructed stylesheet shared by every figure's shadow root (parsed once), or a <style> where unsupported. */
-function adoptStyles(root: ShadowRoot): void {
-  if (sharedSheet === undefined) {
-    try {
-      sharedSheet = new CSSStyleSheet();
-      sharedSheet.replaceSync(STYLES);
-    } catch {
-      sharedSheet = null;
-    }
-  }
-  if (sharedSheet && 'adoptedStyleSheets' in root) root.adoptedStyleSheets = [sharedSheet];
-  else root.append(h('style', {}, STYLES));
-}
-
 const themeQueue = new Set<TgFigure>();
 
 /**
@@ -119,9 +103,10 @@ export class TgFigure extends HTMLElement {
     this.live = h('div', { class: 'sr-only', 'aria-live': 'polite', 'aria-atomic': 'true' });
     this.below = h('div', { class: 'below' }, this.controlsEl, this.panelEl);
     this.wrap = h('div', { class: 'fig', part: 'figure', 'data-theme': 'light' }, this.stage, this.strip, this.below, this.live);
-    adoptStyles(this.shadow);
-    this.shadow.append(this.wrap);
+    this.shadow.append(h('style', {}, STYLES), this.wrap); // first: a figure's own <style> may refine it
     this.wrap.addEventListener('keydown', (e) => this.onKey(e));
+    // A drag's last numbers show the moment it ends, not up to PANEL_MS later.
+    for (const type of ['pointerup', 'pointercancel'] as const) this.stage.addEventListener(type, this.flushPanel);
   }
 
   // ── public API ────────────────────────────────────────────────────────────────────────────────────────────
@@ -309,6 +294,10 @@ export class TgFigure extends HTMLElement {
     }
     this.refreshPanel();
   }
+
+  private readonly flushPanel = (): void => {
+    if (this.panelTimer) this.refreshPanel();
+  };
 
   private readonly refreshPanel = (): void => {
     clearTimeout(this.panelTimer);
