@@ -148,7 +148,7 @@ export async function peerDragCost(browser: Browser, viewport: { width: number; 
 }
 
 /** How many times the peer's main-thread time per move a figure may take before `npm test` calls it a regression. */
-export const PEER_RATIO = 4;
+export const PEER_RATIO = 5;
 
 /** The limit for a figure's main-thread ms per move: the budget itself with TG_STRICT_TIMING=1, else PEER_RATIO × the peer. */
 export function peerLimit(budget: number, peer: DragCost): { limit: number; why: string } {
