@@ -140,6 +140,21 @@ export function liveText(cls = '', width?: string): { el: HTMLElement; set(text:
   };
 }
 
+/** A live ✓ / ✗ mark (class `yes` or `no`); `null` blanks it. Writes the DOM only when the verdict changes. */
+export function liveMark(): { el: HTMLElement; set(ok: boolean | null): void } {
+  const t = liveText('yes');
+  let last: boolean | null | undefined;
+  return {
+    el: t.el,
+    set(ok) {
+      if (ok === last) return;
+      last = ok;
+      t.set(ok === null ? '' : ok ? '✓' : '✗');
+      t.el.className = ok === false ? 'no' : 'yes';
+    },
+  };
+}
+
 /** Fixed-width number text: sign always reserved, U+2212 minus, no "−0.00". */
 export function fmt(x: number, digits = 2): string {
   let s = x.toFixed(digits);

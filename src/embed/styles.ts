@@ -94,7 +94,7 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .check { display: inline-block; white-space: nowrap; }
 .check > .fixed, .check > .yes, .check > .no, .check > .cell { margin-left: 0.3em; }
 .check .yes { color: var(--ok); font-weight: 700; }
-.check .no, .check .yes.no { color: var(--warn); font-weight: 700; }
+.check .no { color: var(--warn); font-weight: 700; }
 .cell { display: inline-block; text-align: start; font-variant-numeric: tabular-nums; }
 .badge { display: inline-block; padding: 0.05em 0.5em; border-radius: 1em; border: 1px solid var(--border); font-size: 0.85em; white-space: nowrap; }
 .badge.on { border-color: var(--warn); color: var(--warn); font-weight: 600; }

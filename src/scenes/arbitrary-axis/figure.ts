@@ -19,7 +19,7 @@ import {
   type Vec4,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
+import { fmt, fmtDeg, h, liveMark, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 
@@ -140,8 +140,8 @@ export default defineFigure<State, Derived>({
     const mRt = new MatrixView({ label: 'R transpose, rows t, u, v', rows: 4, cols: 4, caption: caption('R', 'ᵀ'), rowKeys: ['t', 'u', 'v', null], onHover: hover });
     const orth = liveText('cell', '7em');
     const det = liveText('cell', '5em');
-    const orthMark = liveText('yes');
-    const detMark = liveText('yes');
+    const orthMark = liveMark();
+    const detMark = liveMark();
     const frameCase = liveText('badge');
     const yxv = liveText('cell', '2.8em');
     ctx.panel.append(
@@ -170,13 +170,9 @@ export default defineFigure<State, Derived>({
         mRz.setDim(s.step === 1);
         mR.setDim(s.step === 1 || s.step === 2);
         orth.set(superscript(fmtSci(d.orthError)));
-        const orthOk = d.orthError < 1e-12;
-        orthMark.set(orthOk ? '✓' : '✗');
-        orthMark.el.classList.toggle('no', !orthOk);
+        orthMark.set(d.orthError < 1e-12);
         det.set(d.det.toFixed(6));
-        const detOk = Math.abs(d.det - 1) < 1e-12;
-        detMark.set(detOk ? '✓' : '✗');
-        detMark.el.classList.toggle('no', !detOk);
+        detMark.set(Math.abs(d.det - 1) < 1e-12);
         yxv.set(fmt(d.yxv));
         const text =
           d.special === 'plus-y'

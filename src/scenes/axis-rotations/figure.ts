@@ -2,7 +2,7 @@
 // space, and the live product R(θ, ·)[p 1]ᵀ shows it landing where the matrix's column says (the cyclic rule at 90°).
 import { cross, maxAbsDiff, rotationX, rotationY, rotationZ, transform, translation, type Mat4, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveText, segmented, slider } from '../../embed/dom.ts';
+import { fmt, fmtDeg, h, liveMark, liveText, segmented, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 import { tube } from './tube.ts';
@@ -176,7 +176,7 @@ export default defineFigure<State, Derived>({
     }
     const colValue = liveText('cell');
     const rule = liveText('badge');
-    const ruleMark = liveText('yes');
+    const ruleMark = liveMark();
     ctx.panel.append(
       h('div', { class: 'row' }, mR.el, h('span', { class: 'op' }, '·'), mP.el, h('span', { class: 'op' }, '='), mImage.el),
       h('div', { class: 'row' },
@@ -211,15 +211,13 @@ export default defineFigure<State, Derived>({
         const where = axisWord(d.quarter) ?? fmtVec(d.quarter);
         if (d.onAxis) {
           rule.set(`${s.probe} is the axis of the turn: it stays put`);
-          ruleMark.set('');
+          ruleMark.set(null);
         } else if (d.at90) {
           rule.set(`90°: the cyclic rule says ${s.probe} → ${where}`);
-          const ok = d.quarterError < 1e-12;
-          ruleMark.set(ok ? '✓' : '✗');
-          if (ruleMark.el.className !== (ok ? 'yes' : 'no')) ruleMark.el.className = ok ? 'yes' : 'no';
+          ruleMark.set(d.quarterError < 1e-12);
         } else {
           rule.set(`at 90° the cyclic rule says ${s.probe} → ${where}`);
-          ruleMark.set('');
+          ruleMark.set(null);
         }
         const verified = d.at90 && !d.onAxis && d.quarterError < 1e-12;
         rule.el.style.borderColor = verified ? 'var(--ok)' : '';

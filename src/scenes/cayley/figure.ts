@@ -21,7 +21,7 @@ import {
   type Vec3,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveText, slider } from '../../embed/dom.ts';
+import { fmt, h, liveMark, liveText, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { tube } from '../axis-rotations/tube.ts';
 import { schema } from './state.ts';
@@ -218,22 +218,18 @@ export default defineFigure<State, Derived>({
     const normText = liveText('cell');
     const theta = liveText('cell');
     const thetaAc = liveText('cell');
-    const thetaMark = liveText('yes');
+    const thetaMark = liveMark();
     const detIX = liveText('cell');
-    const detIXMark = liveText('yes');
-    const orth = liveText('yes');
-    const axisMark = liveText('yes');
-    const matchMark = liveText('yes');
+    const detIXMark = liveMark();
+    const orth = liveMark();
+    const axisMark = liveMark();
+    const matchMark = liveMark();
     const backErr = liveText('cell');
-    const backMark = liveText('yes');
+    const backMark = liveMark();
     const detBook = liveText('cell');
     const detFixed = liveText('cell');
-    const detFixedMark = liveText('yes');
+    const detFixedMark = liveMark();
     for (const t of [theta, thetaAc]) t.el.style.minWidth = '4.2em';
-    const mark = (t: { el: HTMLElement; set(x: string): void }, ok: boolean) => {
-      t.set(ok ? '✓' : '✗');
-      if (t.el.className !== (ok ? 'yes' : 'no')) t.el.className = ok ? 'yes' : 'no';
-    };
     const muted = 'color: var(--muted)';
     // Captions above the matrices, so 𝕏_v, Q, v and the round trip share one row at ~560 px.
     for (const m of [mX, mQ, mV, mBack]) Object.assign(m.el.style, { flexDirection: 'column', alignItems: 'flex-start', gap: '0.1em' });
@@ -278,18 +274,18 @@ export default defineFigure<State, Derived>({
         normText.set(fmt(d.n));
         theta.set(fmtAngle(d.theta));
         thetaAc.set(fmtAngle(d.thetaArccos));
-        mark(thetaMark, Math.abs(d.theta - d.thetaArccos) < 1e-6);
+        thetaMark.set(Math.abs(d.theta - d.thetaArccos) < 1e-6);
         detIX.set(fmt(d.detIminusX));
-        mark(detIXMark, Math.abs(d.detIminusX - (1 + d.vv)) <= 1e-12 * (1 + d.vv));
-        mark(orth, d.orth < 1e-12 && d.detErr < 1e-12);
-        mark(axisMark, d.axisErr <= 1e-12 * Math.max(1, d.n));
-        mark(matchMark, d.matchR < 1e-12);
+        detIXMark.set(Math.abs(d.detIminusX - (1 + d.vv)) <= 1e-12 * (1 + d.vv));
+        orth.set(d.orth < 1e-12 && d.detErr < 1e-12);
+        axisMark.set(d.axisErr <= 1e-12 * Math.max(1, d.n));
+        matchMark.set(d.matchR < 1e-12);
         const backOk = !!d.back && d.backError <= 1e-9 * Math.max(1, d.n);
-        mark(backMark, backOk);
+        backMark.set(backOk);
         backErr.set(d.back ? fmtSmall(d.backError) : 'fails (180°)');
         detBook.set(fmt(Math.abs(d.detBook) < 5e-13 ? 0 : d.detBook));
         detFixed.set(fmt(d.detFixed));
-        mark(detFixedMark, d.detFixed > 1e-9);
+        detFixedMark.set(d.detFixed > 1e-9);
       },
     };
   },

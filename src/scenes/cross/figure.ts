@@ -17,9 +17,9 @@ import {
   type Vec3,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveText, toggle } from '../../embed/dom.ts';
+import { fmt, h, liveMark, liveText, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
-import { box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from '../dot-signs/panel-kit.ts';
+import { box, button, classSetter, fmtVec, m, num, styleElement, t } from '../dot-signs/panel-kit.ts';
 import { Fill, LiveLabel, Segments, VectorStage, placeArrow } from '../dot-signs/vector-stage.ts';
 import { schema } from './state.ts';
 
@@ -163,25 +163,25 @@ export default defineFigure<State, Derived>({
     const mSec = new MatrixView({ label: 'the second factor', rows: 3, cols: 1, caption: m(secB) });
     const mProd = new MatrixView({ label: 'the cross product', rows: 3, cols: 1, caption: m(' = '), colKeys: ['p'], onHover: hover });
     mProd.el.querySelector('.matrix-heads b')?.replaceChildren(prodName.el);
-    const chiOk = mark();
+    const chiOk = liveMark();
     const boxChi = box('(6.17), (6.18) crossing with a fixed vector is a matrix',
       h('div', { class: 'row', style: 'margin: 0' }, mChi.el, mSec.el, mProd.el, chiOk.el));
 
     const pl = num(0), la = num(0), lb = num(0), th = num(0), sf = num(0);
-    const areaOk = mark();
+    const areaOk = liveMark();
     const box26 = box('(6.26) length = area of the parallelogram',
       h('span', {}, t(m('‖', ['a'], ' × ', ['b'], '‖ = ')), h('span', { class: 'vx-big' }, pl.el)),
       h('span', {}, t(m('‖', ['a'], '‖ ‖', ['b'], '‖ sin θ = ')), ' ', t(la.el, ' × ', lb.el, ' × sin ', th.el), ' ', t(m(' = '), sf.el, ' ', areaOk.el)));
     box26.classList.add('vx-wide');
 
     const pa = num(0), pb = num(0);
-    const paOk = mark(), pbOk = mark();
+    const paOk = liveMark(), pbOk = liveMark();
     const pName1 = liveText(''), pName2 = liveText('');
     const other = liveText('vx-num');
-    const antiOk = mark();
+    const antiOk = liveMark();
     const antiL = liveText(''), antiR = liveText('');
     const ab2 = num(0), p2 = num(0), lens2 = num(0);
-    const lagOk = mark();
+    const lagOk = liveMark();
     const badgeWord = h('span', { class: 'vx-word' });
     const badgeWhy = h('span', { class: 'vx-why' });
     const badge = h('span', { class: 'vx-sign vx-ok' }, badgeWord, badgeWhy);

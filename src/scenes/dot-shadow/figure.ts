@@ -3,8 +3,8 @@
 // a · b / ‖b‖ = ‖a‖ cos θ, and what is left over, a − a_b, is perpendicular to b: (a − a_b) · b = 0.
 import { angleBetween, componentAlong, dot, length, scaleVector, sub, unitize, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveText } from '../../embed/dom.ts';
-import { VectorTable, box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from '../dot-signs/panel-kit.ts';
+import { fmt, h, liveMark, liveText } from '../../embed/dom.ts';
+import { VectorTable, box, button, classSetter, fmtVec, m, num, styleElement, t } from '../dot-signs/panel-kit.ts';
 import { Fill, Segments, VectorStage, placeArrow } from '../dot-signs/vector-stage.ts';
 import { schema } from './state.ts';
 
@@ -129,13 +129,13 @@ export default defineFigure<State, Derived>({
       h('span', {}, t(m(['a'], h('sub', {}, 'b'), ' = (', ['a'], ' · ', ['b'], ' / ', ['b'], ' · ', ['b'], ') ', ['b'])), ' ', t(m(' = ('), ab1.el, ' / ', bb1.el, m(') ', ['b'])), ' ', t(m(' = '), h('span', { class: 'vx-big' }, ratio.el), m(' ', ['b']))));
     box14.classList.add('vx-wide');
     const ab2 = num(0), bl = num(0), signed = num(0), al = num(0), th = num(0), viaCos = num(0);
-    const agree = mark();
+    const agree = liveMark();
     const boxLen = box('(6.12) the signed length of the shadow',
       h('span', {}, t(m(['a'], ' · ', ['b'], ' / ‖', ['b'], '‖ = '), ab2.el, ' / ', bl.el), ' ', t(m(' = '), h('span', { class: 'vx-big' }, signed.el))),
       h('span', {}, t(m('‖', ['a'], '‖ cos θ = '), al.el, ' × cos ', th.el), ' ', t(m(' = '), viaCos.el, ' ', agree.el)));
     boxLen.classList.add('vx-wide');
     const pd = num(0);
-    const perpMark = mark();
+    const perpMark = liveMark();
     const dirWord = h('span', { class: 'vx-word' });
     const dirWhy = h('span', { class: 'vx-why' });
     const badge = h('span', { class: 'vx-sign vx-ok' }, dirWord, dirWhy);

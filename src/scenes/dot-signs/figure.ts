@@ -14,8 +14,8 @@ import {
   type Vec3,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h } from '../../embed/dom.ts';
-import { VectorTable, box, button, classSetter, fmtVec, m, mark, num, styleElement, t } from './panel-kit.ts';
+import { fmt, h, liveMark } from '../../embed/dom.ts';
+import { VectorTable, box, button, classSetter, fmtVec, m, num, styleElement, t } from './panel-kit.ts';
 import { Fill, LiveLabel, Segments, TOWARD_VIEWER, VectorStage, colors, placeArrow } from './vector-stage.ts';
 import { schema } from './state.ts';
 
@@ -160,7 +160,7 @@ export default defineFigure<State, Derived>({
 
     // (6.12) lengths and the angle, and (6.13) the angle itself.
     const la = num(0), lb = num(0), th12 = num(0), ab = num(0), cth = num(0), polar = num(0);
-    const same = mark();
+    const same = liveMark();
     const cos13 = num(0), th13 = num(0);
     const box12 = box('(6.12) lengths times cos θ',
       h('span', {}, t(m('‖', ['a'], '‖ ‖', ['b'], '‖ cos θ = ')), ' ', t(la.el, ' × ', lb.el), ' ', t(' × cos ', th12.el)),

@@ -37,7 +37,6 @@ button:disabled { opacity: 0.45; cursor: default; border-color: var(--border); }
 .vx-table .vx-footl { text-align: end; padding-top: 0.1em; }
 .vx-table .lit { background: color-mix(in srgb, var(--highlight) 45%, transparent); }
 .fig[data-theme="dark"] .vx-table .lit { background: color-mix(in srgb, var(--highlight) 18%, transparent); } /* AA for a, b, fg on it */
-.vx-table > [role="row"] { display: contents; }
 `;
 
 export function styleElement(): HTMLStyleElement {
@@ -61,21 +60,6 @@ export function num(width = 3.2): { el: HTMLElement; set(text: string): void } {
   const t = liveText('vx-num');
   t.el.style.minWidth = `${width}em`;
   return t;
-}
-
-/** A ✓ / ✗ mark. */
-export function mark(): { el: HTMLElement; set(ok: boolean): void } {
-  const t = liveText('yes');
-  let last: boolean | null = null;
-  return {
-    el: t.el,
-    set(ok) {
-      if (ok === last) return;
-      last = ok;
-      t.set(ok ? '✓' : '✗');
-      t.el.className = ok ? 'yes' : 'no';
-    },
-  };
 }
 
 /** A boxed equation: a small "(6.8) words" head over one or more lines. */

@@ -2,7 +2,7 @@
 // special cases take over (t = x, u = ∓z) — the frame of (6.32)–(6.35) from src/math.
 import { cross, dot, length, maxAbsDiff, orthonormalFrame, type Frame, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveText, segmented } from '../../embed/dom.ts';
+import { fmt, h, liveMark, liveText, segmented } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 
@@ -97,7 +97,7 @@ export default defineFigure<State, Derived>({
     const tu = liveText('cell', '3.4em');
     const uv = liveText('cell', '3.4em');
     const vt = liveText('cell', '3.4em');
-    const handed = liveText('yes');
+    const handed = liveMark();
     const stepText = liveText('');
     ctx.panel.append(
       h('div', { class: 'row' }, mV.el, mYxv.el, mT.el, mU.el),
@@ -129,9 +129,7 @@ export default defineFigure<State, Derived>({
         tu.set(fmt(d.tu, 3));
         uv.set(fmt(d.uv, 3));
         vt.set(fmt(d.vt, 3));
-        const ok = d.handed < 1e-12;
-        handed.set(ok ? '✓' : '✗');
-        handed.el.classList.toggle('no', !ok);
+        handed.set(d.handed < 1e-12);
         stepText.set(STEP_WORDS[s.step] ?? '');
       },
       highlight(key) {

@@ -21,7 +21,7 @@ import {
   Vector3,
 } from 'three';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveText, segmented } from '../../embed/dom.ts';
+import { fmt, h, liveMark, liveText, segmented } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 
@@ -114,7 +114,7 @@ export default defineFigure<State, Derived>({
     const handBadge = liveText('badge');
     const xy = liveText('cell', '5.7em');
     const z = liveText('cell', '5.7em');
-    const xyMark = liveText('yes');
+    const xyMark = liveMark();
     const xyWords = liveText('');
     xyWords.el.style.color = 'var(--muted)';
     const rule = liveText('');
@@ -146,8 +146,7 @@ export default defineFigure<State, Derived>({
         handBadge.el.classList.toggle('on', d.hand === 'left');
         xy.set(fmtInt(d.xy));
         z.set(fmtInt(d.z));
-        xyMark.set(d.xyIsZ ? '✓' : '✗');
-        xyMark.el.className = d.xyIsZ ? 'yes' : 'no';
+        xyMark.set(d.xyIsZ);
         xyWords.set(d.xyIsZ ? '' : '(it gives −z)');
         rule.set(d.hand === 'right' ? 'Right hand: fingers curl from x toward y, thumb along z.' : 'Left hand: fingers curl from x toward y, thumb along z.');
       },

@@ -2,7 +2,7 @@
 // the same two turns in the other order; the tip of x traces each route. About x and y they part; about z they agree.
 import { maxAbsDiff, multiply, rotationX, rotationY, rotationZ, scale, transform, translation, type Mat4, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveText, segmented, slider } from '../../embed/dom.ts';
+import { fmt, fmtDeg, h, liveMark, liveText, segmented, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import type { Label } from '../kit.ts';
 import { schema } from './state.ts';
@@ -199,7 +199,7 @@ export default defineFigure<State, Derived>({
     const verdict = liveText('badge');
     const sumDiff = liveText('cell');
     sumDiff.el.style.minWidth = '4.5em';
-    const sumMark = liveText('yes');
+    const sumMark = liveMark();
     const sumCheck = check(h('span', {}, 'max |left − ', math('R(θ + φ, ', ['z'], ')'), '|'), '=', sumDiff.el, sumMark.el);
     // Where the tip of x ends on each side (y-x: two lines; z-z: the sum check, then one line).
     const endLeft = liveText('');
@@ -238,8 +238,7 @@ export default defineFigure<State, Derived>({
         verdict.el.style.fontWeight = '600';
         sumDiff.set(fmtSmall(d.sumDiff));
         const sumOk = d.sumDiff < 1e-12;
-        sumMark.set(sumOk ? '✓' : '✗');
-        if (sumMark.el.className !== (sumOk ? 'yes' : 'no')) sumMark.el.className = sumOk ? 'yes' : 'no';
+        sumMark.set(sumOk);
         endLeft.el.style.display = yx ? '' : 'none';
         if (yx) {
           endLeft.set(`left: x lands at ${fmtVec(d.left.end)}${axisWord(d.left.end)}`);

@@ -3,7 +3,7 @@
 // (w = 0) takes none of it and stays where it was. Drag p and the tip of v; the offset is on the sliders.
 import { maxAbsDiff, point, sub, transform, translation, vector, type Mat4, type Vec3, type Vec4 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveText, slider } from '../../embed/dom.ts';
+import { fmt, h, liveMark, liveText, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from '../view-fit.ts';
@@ -128,8 +128,8 @@ export default defineFigure<State, Derived>({
     const mTPV = new MatrixView({ label: 'T P and T V as columns', rows: 4, cols: 2, colKeys: ['TP', 'TV'], rowKeys: [null, null, null, 'w'], onHover: hover });
     const pMoves = liveText('cell', '11.4em');
     const vMoves = liveText('cell', '11.4em');
-    const tvMark = liveText('yes');
-    const diffMark = liveText('yes');
+    const tvMark = liveMark();
+    const diffMark = liveMark();
     const m = (t: string) => h('span', { class: 'm' }, t);
     ctx.panel.append(
       h('div', { class: 'row pv-eq' }, mT.el, mPV.el, h('span', { class: 'op' }, '='), mTPV.el,
@@ -153,12 +153,8 @@ export default defineFigure<State, Derived>({
         mTPV.update(d.TPV);
         pMoves.set(fmtVec(d.pMoved));
         vMoves.set(fmtVec(d.vMoved));
-        const still = d.vGap === 0;
-        tvMark.set(still ? '✓' : '✗');
-        tvMark.el.className = still ? 'yes' : 'no';
-        const ok = d.diffIsOffset && d.diffW === 0;
-        diffMark.set(ok ? '✓' : '✗');
-        diffMark.el.className = ok ? 'yes' : 'no';
+        tvMark.set(d.vGap === 0);
+        diffMark.set(d.diffIsOffset && d.diffW === 0);
       },
       highlight(key) {
         mT.highlight(key === 'w' ? 'w' : null);

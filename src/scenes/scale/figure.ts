@@ -17,7 +17,7 @@ import {
 } from '../../math/index.ts';
 import { BufferAttribute, BufferGeometry, Group, LineBasicMaterial, LineSegments, Mesh, MeshLambertMaterial, SphereGeometry } from 'three';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
+import { fmt, h, liveMark, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from '../view-fit.ts';
@@ -209,7 +209,7 @@ export default defineFigure<State, Derived>({
     const centre = liveText('cell', '11.4em');
     const det = liveText('cell', '3.2em');
     const volume = liveText('badge');
-    const same = liveText('yes');
+    const same = liveMark();
     const sameText = liveText('');
     sameText.el.style.color = 'var(--muted)';
     ctx.panel.append(
@@ -255,8 +255,7 @@ export default defineFigure<State, Derived>({
         det.set(fmt(d.det));
         volume.set(Math.abs(d.det) < 1e-12 ? 'flat: no volume' : `volume × ${fmt(Math.abs(d.det))}`);
         const commute = d.orderGap < 1e-12;
-        same.set(commute ? '✓' : '✗');
-        same.el.className = commute ? 'yes' : 'no';
+        same.set(commute);
         sameText.set(commute ? 'same here' : 'column 4 differs');
       },
       highlight(key) {

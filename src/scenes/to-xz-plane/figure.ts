@@ -3,7 +3,7 @@
 import { geometricAngles, maxAbsDiff, rotationX, rotationY, toXZPlane, transform, unitize, type Mat4, type Vec3 } from '../../math/index.ts';
 import { CircleGeometry, DoubleSide, Mesh, MeshBasicMaterial } from 'three';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveText, slider, toggle } from '../../embed/dom.ts';
+import { fmt, fmtDeg, h, liveMark, liveText, slider, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { tube } from '../axis-rotations/tube.ts';
 import type { Label } from '../kit.ts';
@@ -176,15 +176,11 @@ export default defineFigure<State, Derived>({
     const sinText = liveText('cell');
     const phiText = liveText('cell');
     for (const t of [dText, phiText]) t.el.style.minWidth = '3.6em';
-    const planeMark = liveText('yes');
-    const zMark = liveText('yes');
+    const planeMark = liveMark();
+    const zMark = liveMark();
     const badge = liveText('badge');
     badge.el.style.whiteSpace = 'normal';
     const sofar = liveText('');
-    const mark = (t: { el: HTMLElement; set(x: string): void }, ok: boolean) => {
-      t.set(ok ? '✓' : '✗');
-      if (t.el.className !== (ok ? 'yes' : 'no')) t.el.className = ok ? 'yes' : 'no';
-    };
     ctx.panel.append(
       h('div', { class: 'row' }, mM.el, h('span', { class: 'op' }, '·'), mV.el, h('span', { class: 'op' }, '='), mVxz.el, math('= ', sub('v', 'xz'))),
       h('div', { class: 'row' },
@@ -217,8 +213,8 @@ export default defineFigure<State, Derived>({
           sinText.set(`${fmt(y)}/${fmt(d.d)} = ${fmt(d.sin, 3)}`);
         }
         phiText.set(fmtDeg(d.phiX, 1));
-        mark(planeMark, d.planeErr < 1e-12);
-        mark(zMark, d.zErr < 1e-12);
+        planeMark.set(d.planeErr < 1e-12);
+        zMark.set(d.zErr < 1e-12);
         const text = d.special
           ? `v = ${d.special === 'plus-x' ? '+' : '−'}x: d = 0, so z/d and y/d divide by zero. v is already in the xz-plane: take φx = 0, R(φx, x) = I`
           : d.d < 0.1
