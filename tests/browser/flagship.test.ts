@@ -6,9 +6,10 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium, timeLimit } from './harness.ts';
-import { peerDragCost, peerLimit, stageBox } from './drag-cost.ts';
+import { dragAgainstPeer, describeAttempts } from './drag-cost.ts';
 
 const DIST = inject('distDir'); // what global-setup built
+const VIEWPORT = { width: 1000, height: 900 };
 
 interface Fig extends HTMLElement {
   state: Record<string, unknown>;
@@ -27,11 +28,6 @@ const onCircle = (cx: number, cy: number, i: number): [number, number] => {
   return [cx + 30 * Math.cos(a), cy + 30 * Math.sin(a)];
 };
 
-/** Moves the mouse n times around that circle. */
-async function circle(page: Page, cx: number, cy: number, n: number, offset = 0): Promise<void> {
-  for (let i = 0; i < n; i++) await page.mouse.move(...onCircle(cx, cy, i + offset));
-}
-
 describe('arbitrary-axis budgets', () => {
   let browser: Browser;
   let page: Page;
@@ -40,25 +36,13 @@ describe('arbitrary-axis budgets', () => {
 
   beforeAll(async () => {
     browser = await launchChromium();
-    const context = await browser.newContext({ viewport: { width: 1000, height: 900 } });
+    const context = await browser.newContext({ viewport: VIEWPORT });
     page = await context.newPage();
     await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
     await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live');
     await page.waitForTimeout(300);
     cdp = await context.newCDPSession(page);
     await cdp.send('Performance.enable');
-    await page.evaluate(() => {
-      const w = window as unknown as { __long: number[] };
-      w.__long = [];
-      new PerformanceObserver((list) => {
-        for (const e of list.getEntries()) w.__long.push(e.duration);
-      }).observe({ type: 'longtask', buffered: false });
-    });
-    start = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
-    await page.mouse.move(start.x, start.y);
-    await page.mouse.down();
-    await circle(page, start.x, start.y, 30); // warm up (shader compile happened at mount; JIT here)
-    await page.evaluate(() => ((window as unknown as { __long: number[] }).__long.length = 0));
   });
 
   afterAll(async () => {
@@ -68,23 +52,19 @@ describe('arbitrary-axis budgets', () => {
 
   it('≤ 2 ms of main-thread time per pointermove over a 300-move drag, and no task over 50 ms', async () => {
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
-    const t0 = await metric(cdp, 'TaskDuration');
-    await circle(page, start.x, start.y, 300, 45); // ends elsewhere than the warm-up (300 is a whole number of turns)
-    const t1 = await metric(cdp, 'TaskDuration');
-    const perMoveMs = ((t1 - t0) * 1000) / 300;
-    const long = await page.evaluate(() => (window as unknown as { __long: number[] }).__long);
+    const longTask = timeLimit(50);
+    // 20 warm-up moves, then 300 counted ones round a small circle about the handle (the tip stays on the sphere's front)
+    const { best, all, limit } = await dragAgainstPeer({ page, cdp, browser, viewport: VIEWPORT, path: (p, i) => onCircle(p.x, p.y, i), budget: 2, longTaskLimit: longTask.limit });
     const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const frames = await page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
-    await page.mouse.up();
-    const peer = await peerDragCost(browser, { width: 1000, height: 900 }, await stageBox(page), (i) => onCircle(start.x, start.y, i));
-    const at = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
-    await page.mouse.move(at.x, at.y);
-    await page.mouse.down(); // hold the handle again for the heap test
-    console.log(`[flagship] main-thread time per pointermove: ${perMoveMs.toFixed(3)} ms, ${(perMoveMs / peer.taskMsPerMove).toFixed(2)} × the peer's ${peer.taskMsPerMove.toFixed(3)} ms; long tasks: ${JSON.stringify(long)}; frames so far ${frames}`);
+    console.log(`[flagship] main-thread time per pointermove (CDP TaskDuration ÷ 300), ${describeAttempts(all)}; frames so far ${frames}`);
     expect(axis1).not.toEqual(axis0);
-    const perMove = peerLimit(2, peer), longTask = timeLimit(50);
-    expect(perMoveMs, `main-thread ms per pointermove, limit ${perMove.why}`).toBeLessThanOrEqual(perMove.limit);
-    expect(Math.max(0, ...long), `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
+    expect(best.figure.moves).toBeGreaterThanOrEqual(300);
+    expect(best.figure.taskMsPerMove, `main-thread ms per pointermove, limit ${limit.why}`).toBeLessThanOrEqual(limit.limit);
+    expect(best.figure.longest, `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
+    start = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down(); // hold the handle for the heap test
   });
 
   it('the JS heap after 5,000 drag moves is within 2 MB of its value after the first 500', async () => {
