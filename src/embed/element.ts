@@ -85,7 +85,8 @@ export class TgFigure extends HTMLElement {
   private playRaf = 0;
   private playLast = 0;
   private lit: string | null = null;
-  private azimuthMemory = new Map<string, number>();
+  /** Per handle, the direction the keys last gave it (the azimuth at a pole, the whole direction of a zero vector). */
+  private directionMemory = new Map<string, { az: number; el: number }>();
   private themeObserver: MutationObserver | null = null;
 
   constructor() {
@@ -581,20 +582,23 @@ export class TgFigure extends HTMLElement {
   private nudgeHandle(spec: HandleSpec, key: string, fine: boolean): void {
     const v = this.current[spec.field] as Vec3Value;
     const len = Math.hypot(v[0], v[1], v[2]);
-    if (!(len > 0)) return;
-    const [x, y, z] = [v[0] / len, v[1] / len, v[2] / len];
-    let el = Math.asin(Math.max(-1, Math.min(1, y)));
-    let az = Math.hypot(x, z) > 1e-9 ? Math.atan2(x, z) : (this.azimuthMemory.get(spec.id) ?? 0);
+    // A zero vector has no direction to turn: PageUp grows it (along the last direction the keys gave it, else +z).
+    const zero = !(len > 0);
+    if (zero && !(spec.kind === 'free' && key === 'PageUp')) return;
+    const [x, y, z] = zero ? [0, 0, 1] : [v[0] / len, v[1] / len, v[2] / len];
+    let el = zero ? (this.directionMemory.get(spec.id)?.el ?? 0) : Math.asin(Math.max(-1, Math.min(1, y)));
+    let az = !zero && Math.hypot(x, z) > 1e-9 ? Math.atan2(x, z) : (this.directionMemory.get(spec.id)?.az ?? 0);
     const step = (fine ? 1 : 5) * DEG;
+    const maxLen = spec.radius ?? 4;
     let newLen = spec.kind === 'sphere' ? 1 : len; // a sphere handle keeps a unit vector in the state
     if (key === 'ArrowLeft') az -= step;
     else if (key === 'ArrowRight') az += step;
     else if (key === 'ArrowUp') el = Math.min(Math.PI / 2, el + step);
     else if (key === 'ArrowDown') el = Math.max(-Math.PI / 2, el - step);
-    else if (spec.kind === 'free' && key === 'PageUp') newLen = Math.min(spec.radius ?? 4, len * 1.1);
-    else if (spec.kind === 'free' && key === 'PageDown') newLen = Math.max(0.05, len / 1.1);
+    else if (spec.kind === 'free' && key === 'PageUp') newLen = zero ? Math.min(maxLen, 0.5) : Math.min(maxLen, len * 1.1);
+    else if (spec.kind === 'free' && key === 'PageDown') newLen = len > 0.05 ? Math.max(0.05, len / 1.1) : len; // never to zero, never up
     else return;
-    this.azimuthMemory.set(spec.id, az);
+    this.directionMemory.set(spec.id, { az, el });
     // Snap to the poles exactly (cos 90° is 6e-17 in floating point, which would not be the ±y special case).
     const atPole = Math.abs(Math.abs(el) - Math.PI / 2) < 1e-9;
     const c = atPole ? 0 : Math.cos(el);

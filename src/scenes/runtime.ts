@@ -100,7 +100,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     el.tabIndex = 0;
     el.setAttribute('role', 'application');
     el.setAttribute('aria-roledescription', 'draggable handle');
-    el.setAttribute('aria-label', `${spec.label}: drag it, or use the arrow keys (Shift for fine steps)`);
+    el.setAttribute('aria-label', `${spec.label}: drag it, or use the arrow keys to turn it (Shift for fine steps)${spec.kind === 'free' ? ', Page Up and Page Down to lengthen and shorten it' : ''}`);
     host.overlay.append(el);
     const knob = kit.dot('accent', 0.05);
     fs.scene.add(knob);

@@ -247,3 +247,48 @@ describe('keyboard only: the arbitrary-axis figure on the chapter page', () => {
     expect(stops.length).toBeGreaterThanOrEqual(5);
   });
 });
+
+describe('keyboard only: a free handle (the cross figure’s a), from the zero vector', () => {
+  let fw: WatchedPage;
+  const CROSS = 'tg-figure';
+  const a = () => fw.page.evaluate((s) => [...(document.querySelector(s) as unknown as { state: { a: V3 } }).state.a] as V3, CROSS);
+  const len = (v: V3) => Math.hypot(...v);
+
+  beforeAll(async () => {
+    fw = await openPage(browser, `${inject('siteUrl')}embed.html#figure=cross&a=0,0,0`, { viewport: { width: 800, height: 1000 } });
+    await fw.page.waitForFunction((s) => (document.querySelector(s) as unknown as { status: string } | null)?.status === 'live', CROSS, { timeout: 30_000 });
+    for (let i = 0; i < 8; i++) {
+      await fw.page.keyboard.press('Tab');
+      const h = await fw.page.evaluate(() => {
+        let el: Element | null = document.activeElement;
+        while (el?.shadowRoot?.activeElement) el = el.shadowRoot.activeElement;
+        return (el as HTMLElement | null)?.dataset?.handle ?? null;
+      });
+      if (h === 'a') return;
+    }
+    throw new Error('Tab never reached the handle of a');
+  });
+  afterAll(() => fw?.close());
+
+  it('says Page Up / Page Down in its name; Page Up grows a zero a, the arrows turn it at the same length, Page Down never reaches zero', async () => {
+    const name = await fw.page.evaluate((s) => document.querySelector(s)!.shadowRoot!.querySelector('[data-handle="a"]')!.getAttribute('aria-label'), CROSS);
+    expect(name).toMatch(/Page Up and Page Down/);
+    expect(await a()).toEqual([0, 0, 0]);
+    await fw.page.keyboard.press('ArrowRight'); // no direction to turn yet: nothing happens, nothing breaks
+    expect(await a()).toEqual([0, 0, 0]);
+    await fw.page.keyboard.press('PageUp');
+    const grown = await a();
+    expect(len(grown)).toBeCloseTo(0.5, 12);
+    await fw.page.keyboard.press('PageUp');
+    expect(len(await a())).toBeCloseTo(0.55, 12);
+    const before = await a();
+    await fw.page.keyboard.press('ArrowRight');
+    const turned = await a();
+    expect(len(turned)).toBeCloseTo(0.55, 12);
+    const cos = (before[0] * turned[0] + before[1] * turned[1] + before[2] * turned[2]) / (len(before) * len(turned));
+    expect(Math.acos(Math.min(1, cos)) / DEG).toBeCloseTo(5, 6);
+    for (let i = 0; i < 40; i++) await fw.page.keyboard.press('PageDown');
+    expect(len(await a())).toBeCloseTo(0.05, 12);
+    expect(fw.problems).toEqual([]);
+  });
+});
