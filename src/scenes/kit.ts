@@ -70,9 +70,21 @@ export class Arrow {
 
   /** Places the arrow: tail at `from`, pointing along `vec` (its length is the arrow's length). */
   set(from: Vec3, vec: Vec3): void {
-    const len = length(vec);
     toVector3(from, this.from);
     this.tip.set(from[0] + vec[0], from[1] + vec[1], from[2] + vec[2]);
+    this.place();
+  }
+
+  /** Hides or shows the arrow; shown again, it is where the last `set` put it (a `set` while hidden counts). */
+  setShown(shown: boolean): void {
+    this.shown = shown;
+    this.place();
+  }
+
+  private place(): void {
+    const from: Vec3 = [this.from.x, this.from.y, this.from.z];
+    const vec: Vec3 = [this.tip.x - from[0], this.tip.y - from[1], this.tip.z - from[2]];
+    const len = length(vec);
     const visible = len > 1e-9 && this.shown;
     this.object.visible = visible;
     if (this.label) this.label.visible = visible;
@@ -88,12 +100,6 @@ export class Arrow {
       const u = unitize(vec);
       this.label.world.set(this.tip.x + u[0] * 0.2, this.tip.y + u[1] * 0.2, this.tip.z + u[2] * 0.2);
     }
-  }
-
-  setShown(shown: boolean): void {
-    this.shown = shown;
-    this.object.visible = shown && this.tip.distanceToSquared(this.from) > 1e-18;
-    if (this.label) this.label.visible = this.object.visible;
   }
 
   setLit(lit: boolean): void {
