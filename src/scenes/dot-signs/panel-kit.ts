@@ -4,11 +4,11 @@ import type { Vec3 } from '../../math/index.ts';
 
 /** Styles for the vector panels (the shadow root keeps them inside this figure; names are prefixed `vx-`). */
 const CSS = `
-.vx-eqs { display: flex; flex-wrap: wrap; gap: 0.45rem; align-items: stretch; margin: 0.3rem 0; }
+.vx-eqs { display: flex; flex-wrap: wrap; gap: 7.2px; align-items: stretch; margin: 4.8px 0; } /* px, not rem: rem is the HOST page's root size */
 .vx-box { border: 1px solid var(--border); border-radius: 6px; padding: 0.3em 0.6em; display: flex; flex-direction: column;
   justify-content: center; gap: 0.15em; min-width: 0; }
 .vx-box.vx-wide { flex: 1 1 13em; }
-.vx-col { display: flex; flex-direction: column; gap: 0.45rem; flex: 1 1 16em; min-width: 0; }
+.vx-col { display: flex; flex-direction: column; gap: 7.2px; flex: 1 1 16em; min-width: 0; }
 .vx-col > .vx-box { flex: 0 0 auto; }
 .vx-t { white-space: nowrap; }
 .vx-eqno { color: var(--muted); font-size: 0.78em; letter-spacing: 0.01em; }
