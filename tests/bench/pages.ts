@@ -24,7 +24,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { startStaticServer } from '../browser/server.ts';
-import { measureAxisDrag, PEER_RATIO, peerDragCost, stageBox, type AxisDrag } from '../browser/drag-cost.ts';
+import { measureAxisDrag, PEER_RATIO, peerDragCost, stageBox, twoFrames, type AxisDrag } from '../browser/drag-cost.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
@@ -143,7 +143,6 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
 // ── the drag ────────────────────────────────────────────────────────────────────────────────────────────────
 
 const pathPoint = (p: { x: number; y: number }, i: number): [number, number] => [p.x + 70 * Math.sin((2 * Math.PI * i) / 240), p.y + 45 * Math.sin((2 * Math.PI * i) / 170)];
-const frames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 interface Drag extends AxisDrag { peerMsPerMove: number }
 interface Heap { after500: number; after5000: number; seconds: number }
@@ -211,7 +210,7 @@ async function measureHeap(page: Page, cdp: CDPSession): Promise<Heap> {
     for (let i = start; i < start + 250; i++) if (i % 50 === 0) await page.mouse.move(...pathPoint(p, i));
     if (start + 249 === 500) after500 = await heapAfterGc(cdp);
   }
-  await frames(page);
+  await twoFrames(page);
   const after5000 = await heapAfterGc(cdp);
   await page.mouse.up();
   return { after500, after5000, seconds: (Date.now() - t0) / 1000 };

@@ -29,7 +29,8 @@ async function metrics(cdp: CDPSession): Promise<Record<MetricName, number>> {
   return Object.fromEntries(METRICS.map((n) => [n, list.find((m) => m.name === n)?.value ?? NaN])) as Record<MetricName, number>;
 }
 
-const twoFrames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+/** Resolves after two animation frames (the second one has drawn what the first scheduled). */
+export const twoFrames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 /** Runs `moves()` between two metric samples and divides by `n`. */
 export async function measureMoves(cdp: CDPSession, n: number, moves: () => Promise<void>): Promise<DragCost> {
