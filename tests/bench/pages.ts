@@ -22,7 +22,7 @@ import { cpus, loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
-import { CHROMIUM_FLAGS, chromiumPath, launchChromium, scrollThrough } from '../browser/harness.ts';
+import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { startStaticServer } from '../browser/server.ts';
 import { measureAxisDrag, PEER_RATIO, peerDragCost, stageBox, twoFrames, type AxisDrag } from '../browser/drag-cost.ts';
 
@@ -57,22 +57,11 @@ function build(): { dir: string; temporary: boolean } {
 
 // ── page instrumentation (installed before any page script) ─────────────────────────────────────────────────
 
+/** Cumulative layout shift, in window.__cls (the WebGL contexts are counted by COUNT_WEBGL_CONTEXTS). */
 const INSTRUMENT = () => {
-  const w = window as unknown as { __gl: { created: number; lost: number }; __cls: number; __shifts: number };
-  w.__gl = { created: 0, lost: 0 };
+  const w = window as unknown as { __cls: number; __shifts: number };
   w.__cls = 0;
   w.__shifts = 0;
-  const original = HTMLCanvasElement.prototype.getContext;
-  const seen = new WeakSet<HTMLCanvasElement>();
-  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
-    if (ctx && /webgl/i.test(type) && !seen.has(this)) {
-      seen.add(this);
-      w.__gl.created++;
-      this.addEventListener('webglcontextlost', () => w.__gl.lost++);
-    }
-    return ctx;
-  } as typeof original;
   new PerformanceObserver((list) => {
     for (const e of list.getEntries() as (PerformanceEntry & { value: number; hadRecentInput: boolean })[]) {
       if (e.hadRecentInput) continue;
@@ -108,6 +97,7 @@ interface PageLoad {
 /** Loads the chapter, records what the first screen fetched, scrolls through, records the rest, contexts and CLS. */
 async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
   const context = await browser.newContext({ viewport: VIEWPORT });
+  await context.addInitScript(COUNT_WEBGL_CONTEXTS);
   await context.addInitScript(INSTRUMENT);
   const page = await context.newPage();
   const loaded: Loaded[] = [];

@@ -8,7 +8,7 @@ import type { Browser, BrowserContext, BrowserContextOptions, Frame, Page } from
 import { afterAll, beforeAll, describe, expect, inject, it, vi } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
-import { launchChromium, timeLimit } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, launchChromium, timeLimit } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 // Waits for the page are generous (the machine may be busy with other work); what is timed is timed explicitly.
@@ -31,21 +31,10 @@ interface HostMessage {
   data: unknown;
 }
 
-/** Before any page script, in every frame: WebGL contexts created, CSP violations, and a trap for alert/eval-ish runs. */
+/** Before any page script, in every frame (with COUNT_WEBGL_CONTEXTS): CSP violations, and a trap for alert/eval-ish runs. */
 const INIT = () => {
-  const w = window as unknown as { __gl: { created: number }; __csp: string[]; __pwned?: unknown };
-  w.__gl = { created: 0 };
+  const w = window as unknown as { __csp: string[]; __pwned?: unknown };
   w.__csp = [];
-  const original = HTMLCanvasElement.prototype.getContext;
-  const seen = new WeakSet<HTMLCanvasElement>();
-  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
-    if (ctx && /webgl/i.test(type) && !seen.has(this)) {
-      seen.add(this);
-      w.__gl.created++;
-    }
-    return ctx;
-  } as typeof original;
   document.addEventListener('securitypolicyviolation', (e) => w.__csp.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
 };
 
@@ -69,6 +58,7 @@ interface Watched {
 async function watch(browser: Browser, options: BrowserContextOptions & { corsFor?: string } = {}): Promise<Watched> {
   const { corsFor, ...contextOptions } = options;
   const context = await browser.newContext({ viewport: { width: 1000, height: 900 }, ...contextOptions });
+  await context.addInitScript(COUNT_WEBGL_CONTEXTS);
   await context.addInitScript(INIT);
   const page = await context.newPage();
   if (corsFor) {

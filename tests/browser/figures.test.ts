@@ -6,7 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { frameMatrix, isSpecialOrthogonal, orthonormalFrame, type Vec3 } from '../../src/math/index.ts';
-import { launchChromium, openPage, scrollThrough, type WatchedPage } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, launchChromium, openPage, scrollThrough, type WatchedPage } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 
@@ -17,23 +17,6 @@ interface Fig extends HTMLElement {
   setState(p: unknown): boolean;
   handlePosition(id: string): { x: number; y: number } | null;
 }
-
-/** Counts WebGL contexts created and lost, by wrapping getContext before any page script runs. */
-const COUNT_CONTEXTS = () => {
-  const w = window as unknown as { __gl: { created: number; lost: number } };
-  w.__gl = { created: 0, lost: 0 };
-  const original = HTMLCanvasElement.prototype.getContext;
-  const seen = new WeakSet<HTMLCanvasElement>();
-  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
-    if (ctx && /webgl/i.test(type) && !seen.has(this)) {
-      seen.add(this);
-      w.__gl.created++;
-      this.addEventListener('webglcontextlost', () => w.__gl.lost++);
-    }
-    return ctx;
-  } as typeof original;
-};
 
 /** Waits until the figure is live (or, when it has no interactive module or no WebGL, shows its still). */
 async function waitSettled(page: Page, selector: string): Promise<string> {
@@ -206,7 +189,7 @@ describe('figures on the chapter page', () => {
 async function openPageWithInit(browser: Browser, url: string): Promise<WatchedPage> {
   // Like harness.openPage, with the context counter installed before the page's scripts.
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
-  await context.addInitScript(COUNT_CONTEXTS);
+  await context.addInitScript(COUNT_WEBGL_CONTEXTS);
   const page = await context.newPage();
   const problems: string[] = [];
   page.on('console', (msg) => {

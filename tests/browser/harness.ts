@@ -23,6 +23,26 @@ export async function openPage(browser: Browser, url: string, options: BrowserCo
   return { page, problems, close: () => context.close() };
 }
 
+/**
+ * An init script (context.addInitScript, before any page script, in every frame): counts the WebGL contexts the page
+ * creates and loses, in `window.__gl = { created, lost }`, by wrapping getContext. Self-contained: it is serialized.
+ */
+export const COUNT_WEBGL_CONTEXTS = () => {
+  const w = window as unknown as { __gl: { created: number; lost: number } };
+  w.__gl = { created: 0, lost: 0 };
+  const original = HTMLCanvasElement.prototype.getContext;
+  const seen = new WeakSet<HTMLCanvasElement>();
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    if (ctx && /webgl/i.test(type) && !seen.has(this)) {
+      seen.add(this);
+      w.__gl.created++;
+      this.addEventListener('webglcontextlost', () => w.__gl.lost++);
+    }
+    return ctx;
+  } as typeof original;
+};
+
 /** Scrolls the whole document top to bottom in viewport steps, waiting a frame or two at each step. */
 export async function scrollThrough(page: Page, stepPause = 120): Promise<void> {
   const height = await page.evaluate(() => document.documentElement.scrollHeight);
