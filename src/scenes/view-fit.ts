@@ -5,7 +5,9 @@
 // FitCamera keeps the direction the runtime gives it (through lookAt) but moves its own target and distance;
 // ViewFit picks them from a few fixed zoom levels, with hysteresis, so the view steps back only when the content no
 // longer fits (and steps in when it has become much smaller), never while a handle is being dragged.
-import { PerspectiveCamera, Vector3 } from 'three';
+import { PerspectiveCamera, Vector3, type LineBasicMaterial, type LineSegments, type Scene } from 'three';
+import { translation } from '../math/index.ts';
+import type { Kit } from './kit.ts';
 
 const TAN_HALF_FOV = Math.tan((15 * Math.PI) / 180); // the runtime's 30° vertical field of view (boxes at least as wide as tall)
 const ASPECT = 4 / 3; // the figures' 3-D view boxes (schema.layout.aspect)
@@ -183,4 +185,29 @@ export function freezeWhileDragging(overlay: HTMLElement, fit: ViewFit, moved: (
     overlay.removeEventListener('pointercancel', up);
     overlay.removeEventListener('lostpointercapture', up);
   };
+}
+
+/**
+ * Unit-cell grids on the xz-plane, one per zoom level (LEVEL_RADII), added to `scene` hidden. `follow(camera)` shows
+ * the one for the camera's radius, centred under the view with its unit lines on whole numbers.
+ */
+export class LevelGrids {
+  private readonly grids: LineSegments[];
+
+  constructor(private readonly kit: Kit, scene: Scene, opacity = 0.38) {
+    this.grids = LEVEL_RADII.map((r) => {
+      const n = 2 * Math.ceil(r + 0.5);
+      const g = kit.grid(n, n);
+      g.visible = false;
+      (g.material as LineBasicMaterial).opacity = opacity;
+      scene.add(g);
+      return g;
+    });
+  }
+
+  follow(camera: FitCamera): void {
+    const level = LEVEL_RADII.indexOf(camera.radius);
+    this.grids.forEach((g, i) => (g.visible = i === level));
+    if (level >= 0) this.kit.place(this.grids[level]!, translation(Math.round(camera.target.x), 0, Math.round(camera.target.z)));
+  }
 }

@@ -6,8 +6,7 @@ import { defineFigure } from '../contract.ts';
 import { fmt, h, liveMark, liveText, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
-import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from '../view-fit.ts';
-import type { LineBasicMaterial } from 'three';
+import { FitCamera, LevelGrids, ViewFit, freezeWhileDragging } from '../view-fit.ts';
 
 interface State {
   readonly p: Vec3;
@@ -169,14 +168,7 @@ export default defineFigure<State, Derived>({
     const scene = kit.scene();
     const camera = new FitCamera();
     const fit = new ViewFit(camera, 6);
-    const grids = LEVEL_RADII.map((r) => {
-      const n = 2 * Math.ceil(r + 0.5);
-      const g = kit.grid(n, n);
-      g.visible = false;
-      (g.material as LineBasicMaterial).opacity = 0.38;
-      scene.add(g);
-      return g;
-    });
+    const grids = new LevelGrids(kit, scene); // unit-cell grids on the xz-plane, one per zoom level
     scene.add(kit.axes(1.35));
 
     const vec = kit.arrow({ color: 'v', label: 'V = TV', key: 'V', radius: 0.024 });
@@ -213,9 +205,7 @@ export default defineFigure<State, Derived>({
       fit.add(d.TP[0], d.TP[1], d.TP[2], 0.3);
       fit.add(s.v[0], s.v[1], s.v[2], 0.35);
       fit.fit();
-      const level = LEVEL_RADII.indexOf(camera.radius);
-      grids.forEach((g, i) => (g.visible = i === level));
-      if (level >= 0) kit.place(grids[level], translation(Math.round(camera.target.x), 0, Math.round(camera.target.z)));
+      grids.follow(camera); // the grid that covers the view
     };
     const unfreeze = freezeWhileDragging(kit.overlay, fit, () => {
       if (lastS && lastD) refit(lastS, lastD);

@@ -20,7 +20,7 @@ import { defineFigure } from '../contract.ts';
 import { fmt, h, liveMark, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
-import { FitCamera, ViewFit, freezeWhileDragging, LEVEL_RADII } from '../view-fit.ts';
+import { FitCamera, LevelGrids, ViewFit, freezeWhileDragging } from '../view-fit.ts';
 
 type Order = 'scale-then-translate' | 'translate-then-scale';
 
@@ -272,15 +272,7 @@ export default defineFigure<State, Derived>({
     const camera = new FitCamera();
     const fit = new ViewFit(camera, 8);
 
-    // Unit-cell grids on the xz-plane, one per zoom level, centred under the view.
-    const grids = LEVEL_RADII.map((r) => {
-      const n = 2 * Math.ceil(r + 0.5);
-      const g = kit.grid(n, n);
-      g.visible = false;
-      (g.material as LineBasicMaterial).opacity = 0.38;
-      scene.add(g);
-      return g;
-    });
+    const grids = new LevelGrids(kit, scene); // unit-cell grids on the xz-plane, one per zoom level
     scene.add(kit.axes(1.35), kit.unitSphere(1));
 
     // The unit sphere's lines of latitude and longitude (placed by the same matrix as the surface, so they stretch).
@@ -351,10 +343,7 @@ export default defineFigure<State, Derived>({
       fit.add(d.centre[0], d.centre[1] - Math.abs(s.scale[1]) - 0.35, d.centre[2], 0.3);
       fit.add(s.offset[0], s.offset[1], s.offset[2], 0.3);
       fit.fit();
-      // The grid that covers the view, its unit lines on whole numbers.
-      const level = LEVEL_RADII.indexOf(camera.radius);
-      grids.forEach((g, i) => (g.visible = i === level));
-      if (level >= 0) kit.place(grids[level], translation(Math.round(camera.target.x), 0, Math.round(camera.target.z)));
+      grids.follow(camera); // the grid that covers the view
     };
     const unfreeze = freezeWhileDragging(kit.overlay, fit, () => {
       if (lastS && lastD) refit(lastS, lastD);
@@ -384,7 +373,7 @@ export default defineFigure<State, Derived>({
         kit.place(ghostDot, translation(d.otherCentre[0], d.otherCentre[1], d.otherCentre[2]));
         ghostDot.visible = !commute;
         // The centre's trip: T carries it to (a, b, c); under ST the scale then pushes it on to S(a, b, c).
-        // (setShown before set: kit's Arrow.set skips placing a hidden arrow.)
+        // (setShown and set in either order: a hidden arrow keeps where the last set put it.)
         sArrow.setShown(!ts);
         tArrow.set([0, 0, 0], s.offset);
         sArrow.set(s.offset, d.push);
