@@ -609,7 +609,8 @@ export class TgFigure extends HTMLElement {
 
 function handleHint(handles: readonly HandleSpec[]): string {
   const names = handles.map((s) => s.label.replace(/^Tip of (the )?(axis )?/i, '')).join(' or ');
-  return `Drag the tip of ${names}, or Tab to it and use the arrow keys (Shift: fine steps). Drag elsewhere to turn the view.`;
+  const length = handles.some((s) => s.kind === 'free') ? '; Page Up/Down: length' : '';
+  return `Drag the tip of ${names}, or Tab to it and use the arrow keys (Shift: fine steps${length}). Drag elsewhere to turn the view.`;
 }
 
 function sameValue(a: unknown, b: unknown): boolean {

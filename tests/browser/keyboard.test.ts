@@ -270,9 +270,11 @@ describe('keyboard only: a free handle (the cross figure’s a), from the zero v
   });
   afterAll(() => fw?.close());
 
-  it('says Page Up / Page Down in its name; Page Up grows a zero a, the arrows turn it at the same length, Page Down never reaches zero', async () => {
+  it('says Page Up / Page Down in its name and its hint; Page Up grows a zero a, the arrows turn it at the same length, Page Down never reaches zero', async () => {
     const name = await fw.page.evaluate((s) => document.querySelector(s)!.shadowRoot!.querySelector('[data-handle="a"]')!.getAttribute('aria-label'), CROSS);
     expect(name).toMatch(/Page Up and Page Down/);
+    const hint = await fw.page.evaluate((s) => document.querySelector(s)!.shadowRoot!.querySelector('.strip')!.textContent, CROSS);
+    expect(hint, 'the visible hint under the 3-D view').toMatch(/Page Up\/Down: length/);
     expect(await a()).toEqual([0, 0, 0]);
     await fw.page.keyboard.press('ArrowRight'); // no direction to turn yet: nothing happens, nothing breaks
     expect(await a()).toEqual([0, 0, 0]);
