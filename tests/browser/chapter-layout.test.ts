@@ -93,6 +93,31 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
   });
 
+  it('KaTeX boxes made position: static (fewer paint layers) move nothing: every element has the same box as with KaTeX’s own position: relative', async () => {
+    const { page, context } = await open(width);
+    const result = await page.evaluate(async () => {
+      await document.fonts.ready;
+      const all = [...document.body.querySelectorAll('*')];
+      const boxes = () => all.map((el) => { const r = el.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; });
+      const ours = boxes();
+      const layers = (sel: string) => [...document.querySelectorAll(sel)].filter((el) => getComputedStyle(el).position !== 'static').length;
+      const positionedOurs = layers('.katex .katex-base, .katex .vlist');
+      const original = document.createElement('style');
+      original.textContent = '.katex .katex-base, .katex .vlist { position: relative !important; }'; // KaTeX's own rule
+      document.head.append(original);
+      const theirs = boxes();
+      const positionedTheirs = layers('.katex .katex-base, .katex .vlist');
+      original.remove();
+      const moved = all.flatMap((el, i) => (ours[i]!.some((v, k) => Math.abs(v - theirs[i]![k]!) > 1e-3) ? [`${el.tagName.toLowerCase()}.${el.className}`] : []));
+      return { elements: all.length, moved: moved.slice(0, 5), movedCount: moved.length, positionedOurs, positionedTheirs };
+    });
+    await context.close();
+    expect(result.elements).toBeGreaterThan(30_000);
+    expect(result.positionedOurs, 'our rule applies').toBe(0);
+    expect(result.positionedTheirs, 'KaTeX positions them itself').toBeGreaterThan(2_000);
+    expect(result.moved, `${result.movedCount} elements moved`).toEqual([]);
+  });
+
   it('has the contents (sidebar when wide, a menu when narrow) and marks the section being read', async () => {
     const { page, context } = await open(width);
     const side = page.locator('.toc-side');
