@@ -93,20 +93,22 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
   });
 
-  it('KaTeX boxes made position: static (fewer paint layers) move nothing: every element has the same box as with KaTeX’s own position: relative', async () => {
+  it('KaTeX boxes made static and struts unclipped (fewer paint layers) move nothing: every element has the same box as with KaTeX’s own rules', async () => {
     const { page, context } = await open(width);
     const result = await page.evaluate(async () => {
       await document.fonts.ready;
       const all = [...document.body.querySelectorAll('*')];
       const boxes = () => all.map((el) => { const r = el.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; });
       const ours = boxes();
-      const layers = (sel: string) => [...document.querySelectorAll(sel)].filter((el) => getComputedStyle(el).position !== 'static').length;
-      const positionedOurs = layers('.katex .katex-base, .katex .vlist');
-      const original = document.createElement('style');
-      original.textContent = '.katex .katex-base, .katex .vlist { position: relative !important; }'; // KaTeX's own rule
+      const layers = () =>
+        [...document.querySelectorAll('.katex .katex-base, .katex .vlist')].filter((el) => getComputedStyle(el).position !== 'static').length +
+        [...document.querySelectorAll('.katex .vlist > span > .pstrut')].filter((el) => getComputedStyle(el).overflow !== 'visible').length;
+      const positionedOurs = layers();
+      const original = document.createElement('style'); // KaTeX's own rules
+      original.textContent = '.katex .katex-base, .katex .vlist { position: relative !important; } .katex .vlist > span > .pstrut { overflow: hidden !important; }';
       document.head.append(original);
       const theirs = boxes();
-      const positionedTheirs = layers('.katex .katex-base, .katex .vlist');
+      const positionedTheirs = layers();
       original.remove();
       const moved = all.flatMap((el, i) => (ours[i]!.some((v, k) => Math.abs(v - theirs[i]![k]!) > 1e-3) ? [`${el.tagName.toLowerCase()}.${el.className}`] : []));
       return { elements: all.length, moved: moved.slice(0, 5), movedCount: moved.length, positionedOurs, positionedTheirs };
@@ -114,7 +116,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
     expect(result.elements).toBeGreaterThan(30_000);
     expect(result.positionedOurs, 'our rule applies').toBe(0);
-    expect(result.positionedTheirs, 'KaTeX positions them itself').toBeGreaterThan(2_000);
+    expect(result.positionedTheirs, 'KaTeX positions or clips them itself').toBeGreaterThan(3_000);
     expect(result.moved, `${result.movedCount} elements moved`).toEqual([]);
   });
 
