@@ -223,7 +223,7 @@ function diagnosticsOf(lhr: { audits: Record<string, { displayValue?: string; nu
 
 async function launchForLighthouse(): Promise<{ port: number; proc: ChildProcess; profile: string }> {
   const profile = mkdtempSync(join(tmpdir(), 'tg-bench-lh-'));
-  const proc = spawn(chromiumPath(), ['--headless=new', '--remote-debugging-port=0', `--user-data-dir=${profile}`, ...CHROMIUM_FLAGS, 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'] });
+  const proc = spawn(chromiumPath(), ['--headless=new', '--remote-debugging-port=0', `--user-data-dir=${profile}`, ...CHROMIUM_FLAGS, 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'], detached: true }); // its own process group: stopChromium ends its helpers too
   const port = await new Promise<number>((ok, fail) => {
     let buf = '';
     const timer = setTimeout(() => fail(new Error(`Chromium printed no DevTools port: ${buf.slice(0, 400)}`)), 30_000);
@@ -241,13 +241,36 @@ async function launchForLighthouse(): Promise<{ port: number; proc: ChildProcess
 }
 
 /** Stops the Chromium we started (by its own handle) and waits until it has exited, so its profile can be removed. */
+/** Ends Chromium and every helper process it started (its process group), then waits for the browser to exit. */
 async function stopChromium(proc: ChildProcess): Promise<void> {
-  if (proc.exitCode !== null || proc.signalCode !== null) return;
-  const exited = new Promise<void>((done) => proc.once('exit', () => done()));
-  proc.kill('SIGTERM');
-  const timer = setTimeout(() => proc.kill('SIGKILL'), 10_000);
-  await exited;
-  clearTimeout(timer);
+  const group = (signal: NodeJS.Signals) => {
+    try {
+      process.kill(-proc.pid!, signal);
+    } catch {
+      proc.kill(signal); // the group is gone already, or was never one
+    }
+  };
+  if (proc.exitCode === null && proc.signalCode === null) {
+    const exited = new Promise<void>((done) => proc.once('exit', () => done()));
+    group('SIGTERM');
+    const timer = setTimeout(() => group('SIGKILL'), 10_000);
+    await exited;
+    clearTimeout(timer);
+  }
+  group('SIGKILL'); // helpers that outlived the browser would keep writing into its profile
+}
+
+/** Removes a temporary profile; a folder a late writer keeps busy is left behind with a note, not a crash. */
+async function removeProfile(dir: string, notes: string[]): Promise<void> {
+  for (let attempt = 0; attempt < 5; attempt++) {
+    try {
+      rmSync(dir, { recursive: true, force: true, maxRetries: 3, retryDelay: 200 });
+      return;
+    } catch {
+      await new Promise((done) => setTimeout(done, 1000));
+    }
+  }
+  notes.push(`could not remove the temporary Chromium profile ${dir}`);
 }
 
 async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: number, notes: string[]): Promise<LhRun[]> {
@@ -285,7 +308,7 @@ async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: n
       notes.push(`Lighthouse ${preset} run ${i + 1} failed: ${String((error as Error)?.message ?? error).slice(0, 300)}`);
     } finally {
       await stopChromium(chrome.proc);
-      rmSync(chrome.profile, { recursive: true, force: true, maxRetries: 5, retryDelay: 200 });
+      await removeProfile(chrome.profile, notes);
     }
   }
   return out;
