@@ -24,7 +24,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { startStaticServer } from '../browser/server.ts';
-import { measureAxisDrag, PEER_RATIO, peerDragCost, stageBox, twoFrames, type AxisDrag } from '../browser/drag-cost.ts';
+import { dragThenPeer, PEER_RATIO, twoFrames, type AxisDrag } from '../browser/drag-cost.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
@@ -154,10 +154,9 @@ async function openFlagship(browser: Browser, url: string): Promise<{ page: Page
 
 /** 300 real pointer moves (page.mouse → CDP Input), each awaited, after 20 warm-up moves; then the peer, same moves. */
 async function measureDrag(page: Page, cdp: CDPSession): Promise<Drag> {
-  const d = await measureAxisDrag(page, cdp, pathPoint, FIG);
   // The peer in the same run: one canvas of the stage's size and place, cleared on each of the same moves.
-  const peer = await peerDragCost(page.context().browser()!, VIEWPORT, await stageBox(page, FIG), (i) => pathPoint(d.start, i));
-  return { ...d, peerMsPerMove: peer.taskMsPerMove };
+  const { figure, peer } = await dragThenPeer(page, cdp, page.context().browser()!, VIEWPORT, pathPoint, FIG);
+  return { ...figure, peerMsPerMove: peer.taskMsPerMove };
 }
 
 async function heapAfterGc(cdp: CDPSession): Promise<number> {

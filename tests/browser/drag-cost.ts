@@ -153,32 +153,36 @@ export async function peerDragCost(browser: Browser, viewport: { width: number; 
 /** How many times the peer's main-thread time per move a figure may take before `npm test` calls it a regression. */
 export const PEER_RATIO = 5;
 
-export interface PeerAttempt { figure: AxisDrag; peer: DragCost; ratio: number; ok: boolean }
+export interface PeerAttempt { figure: AxisDrag; peer: DragCost; ratio: number; limit: { limit: number; why: string }; ok: boolean }
+
+/** One measurement: `measureAxisDrag` on the figure, then the peer on the same moves in the same browser. */
+export async function dragThenPeer(page: Page, cdp: CDPSession, browser: Browser, viewport: { width: number; height: number },
+  path: (p: { x: number; y: number }, i: number) => [number, number], figure?: string): Promise<{ figure: AxisDrag; peer: DragCost }> {
+  const drag = await measureAxisDrag(page, cdp, path, figure);
+  const peer = await peerDragCost(browser, viewport, await stageBox(page, figure), (i) => path(drag.start, i));
+  return { figure: drag, peer };
+}
 
 /**
- * The drag budget as `npm test` checks it: `measureAxisDrag` on the figure, then the peer on the same moves in the
- * same browser, repeated (at most `attempts` times) until one attempt is within `peerLimit` and `longTaskLimit`. A
- * neighbour's burst of load lands on one measurement and not the other, so one attempt can mislead; a regression in
- * the figure shows in every attempt. The first attempt within the limits is returned, else the one with the lowest
- * ratio, and every attempt is in `all` for the log.
+ * The drag budget as `npm test` checks it: `dragThenPeer`, repeated (at most `attempts` times) until one attempt is
+ * within `peerLimit` and `longTaskLimit`. A neighbour's burst of load lands on one measurement and not the other, so
+ * one attempt can mislead; a regression in the figure shows in every attempt. The first attempt within the limits is
+ * returned, else the one with the lowest ratio, and every attempt is in `all` for the log.
  */
 export async function dragAgainstPeer(o: {
   page: Page; cdp: CDPSession; browser: Browser; viewport: { width: number; height: number };
   path: (p: { x: number; y: number }, i: number) => [number, number]; figure?: string;
   budget: number; longTaskLimit: number; attempts?: number;
-}): Promise<{ best: PeerAttempt; all: PeerAttempt[]; limit: { limit: number; why: string } }> {
+}): Promise<{ best: PeerAttempt; all: PeerAttempt[] }> {
   const all: PeerAttempt[] = [];
-  let limit = { limit: NaN, why: '' };
   for (let k = 0; k < (o.attempts ?? 3); k++) {
-    const figure = await measureAxisDrag(o.page, o.cdp, o.path, o.figure);
-    const peer = await peerDragCost(o.browser, o.viewport, await stageBox(o.page, o.figure), (i) => o.path(figure.start, i));
-    limit = peerLimit(o.budget, peer);
-    const attempt = { figure, peer, ratio: figure.taskMsPerMove / peer.taskMsPerMove, ok: figure.taskMsPerMove <= limit.limit && figure.longest <= o.longTaskLimit };
+    const { figure, peer } = await dragThenPeer(o.page, o.cdp, o.browser, o.viewport, o.path, o.figure);
+    const limit = peerLimit(o.budget, peer);
+    const attempt = { figure, peer, limit, ratio: figure.taskMsPerMove / peer.taskMsPerMove, ok: figure.taskMsPerMove <= limit.limit && figure.longest <= o.longTaskLimit };
     all.push(attempt);
-    if (attempt.ok) return { best: attempt, all, limit };
+    if (attempt.ok) return { best: attempt, all };
   }
-  const best = all.reduce((a, b) => (b.ratio < a.ratio ? b : a));
-  return { best, all, limit: peerLimit(o.budget, best.peer) };
+  return { best: all.reduce((a, b) => (b.ratio < a.ratio ? b : a)), all };
 }
 
 /** One line per attempt: the figure's ms/move, the peer's, their ratio and the longest task. */

@@ -54,13 +54,13 @@ describe('arbitrary-axis budgets', () => {
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const longTask = timeLimit(50);
     // 20 warm-up moves, then 300 counted ones round a small circle about the handle (the tip stays on the sphere's front)
-    const { best, all, limit } = await dragAgainstPeer({ page, cdp, browser, viewport: VIEWPORT, path: (p, i) => onCircle(p.x, p.y, i), budget: 2, longTaskLimit: longTask.limit });
+    const { best, all } = await dragAgainstPeer({ page, cdp, browser, viewport: VIEWPORT, path: (p, i) => onCircle(p.x, p.y, i), budget: 2, longTaskLimit: longTask.limit });
     const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const frames = await page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
     console.log(`[flagship] main-thread time per pointermove (CDP TaskDuration ÷ 300), ${describeAttempts(all)}; frames so far ${frames}`);
     expect(axis1).not.toEqual(axis0);
     expect(best.figure.moves).toBeGreaterThanOrEqual(300);
-    expect(best.figure.taskMsPerMove, `main-thread ms per pointermove, limit ${limit.why}`).toBeLessThanOrEqual(limit.limit);
+    expect(best.figure.taskMsPerMove, `main-thread ms per pointermove, limit ${best.limit.why}`).toBeLessThanOrEqual(best.limit.limit);
     expect(best.figure.longest, `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
     start = (await page.evaluate(() => (document.querySelector('tg-figure') as Fig).handlePosition('axis')))!;
     await page.mouse.move(start.x, start.y);

@@ -242,7 +242,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     await page.waitForTimeout(300);
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state.axis);
     const longTask = timeLimit(50);
-    const { best, all, limit } = await dragAgainstPeer({ page, cdp, browser, viewport: VIEWPORT, path: pathPoint, budget: 2, longTaskLimit: longTask.limit });
+    const { best, all } = await dragAgainstPeer({ page, cdp, browser, viewport: VIEWPORT, path: pathPoint, budget: 2, longTaskLimit: longTask.limit });
     const d = best.figure;
     console.log(
       `[soak] drag, 300 moves: ${describeAttempts(all)}. The attempt used: main thread ${d.taskMsPerMove.toFixed(2)} ms/move (CDP TaskDuration ÷ 300; CPU ${d.cpuMsPerMove.toFixed(2)} ms, script ${d.scriptMsPerMove.toFixed(2)} ms, layout ${d.layoutMsPerMove.toFixed(2)} ms, style ${d.styleMsPerMove.toFixed(2)} ms), ` +
@@ -253,7 +253,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     expect(d.moves).toBeGreaterThanOrEqual(300);
     await expectFrameOrthonormal('after the drags');
     expect(d.handlerMedian, 'input handler, median per pointermove (ms)').toBeLessThanOrEqual(2);
-    expect(d.taskMsPerMove, `main-thread ms per pointermove (TaskDuration ÷ 300), limit ${limit.why}`).toBeLessThanOrEqual(limit.limit);
+    expect(d.taskMsPerMove, `main-thread ms per pointermove (TaskDuration ÷ 300), limit ${best.limit.why}`).toBeLessThanOrEqual(best.limit.limit);
     expect(d.longest, `longest task during the drag (ms), limit ${longTask.why}`).toBeLessThanOrEqual(longTask.limit);
   }, 300_000);
 
