@@ -9,6 +9,7 @@ import type { ThemeName } from './palette.ts';
 import { applyPartial, formatField, parseField, quote, type AnyState, type Schema, type Vec3Value } from './schema.ts';
 import { STYLES } from './styles.ts';
 import { observeProximity, unobserveProximity } from './proximity.ts';
+import { warmGpu } from './gpu-warmup.ts';
 
 type FigureModule = { default: FigureDefinition };
 const FIGURE_MODULES = import.meta.glob<FigureModule>('../scenes/*/figure.ts');
@@ -408,6 +409,7 @@ export class TgFigure extends HTMLElement {
       return this.loading;
     }
     this.setStatus('loading');
+    void warmGpu(); // in parallel with the module and three.js: WebGL's start-up off the main thread
     this.loading = loader()
       .then((mod) => {
         const def = mod.default;
@@ -438,7 +440,7 @@ export class TgFigure extends HTMLElement {
     if (!def || this.mounted || !this.near || !this.connected) return;
     let runtime: typeof import('../scenes/runtime.ts');
     try {
-      runtime = await loadRuntime();
+      [runtime] = await Promise.all([loadRuntime(), warmGpu()]);
     } catch (error) {
       this.setStatus('still');
       this.setNotice(`The 3-D view could not load (${String((error as Error)?.message ?? error).slice(0, 120)}); the picture and the numbers still show the state.`);

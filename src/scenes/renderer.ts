@@ -47,8 +47,15 @@ class SharedRenderer {
     s.border = '0';
     s.background = 'transparent';
     this.canvas = canvas;
-    // Throws when WebGL is unavailable; getSharedRenderer() turns that into a reason.
+    // Throws when WebGL is unavailable; getSharedRenderer() turns that into a reason. Its main-thread cost is kept as the
+    // performance measure 'tg:webgl-start' (read by the page tests and the bench; see src/embed/gpu-warmup.ts).
+    const started = performance.now();
     this.gl = new WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'low-power' });
+    try {
+      performance.measure('tg:webgl-start', { start: started, end: performance.now() });
+    } catch {
+      // a browser without User Timing Level 3: nothing to record
+    }
     this.gl.setClearColor(0x000000, 0);
     this.gl.autoClear = false;
     document.body.append(canvas);

@@ -91,6 +91,8 @@ interface PageLoad {
   gl: { created: number; lost: number };
   cls: number;
   shifts: number;
+  /** The measures of src/embed/gpu-warmup.ts and src/scenes/renderer.ts. */
+  webgl: { startMs: number; warmMs: number; warmed: boolean };
   statuses: Record<string, string>;
 }
 
@@ -124,7 +126,10 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
   await page.waitForLoadState('networkidle');
   const r = await page.evaluate(() => {
     const w = window as unknown as { __gl: { created: number; lost: number }; __cls: number; __shifts: number };
-    return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts };
+    const one = (name: string) => performance.getEntriesByName(name, 'measure')[0] as PerformanceMeasure | undefined;
+    const warm = one('tg:gpu-warmup');
+    const webgl = { startMs: one('tg:webgl-start')?.duration ?? NaN, warmMs: warm?.duration ?? NaN, warmed: warm?.detail === true };
+    return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts, webgl };
   });
   await context.close();
   return { first, all: [...loaded], ...r, statuses };
@@ -378,6 +383,7 @@ async function main(): Promise<void> {
       add('HTML, gzip', kb(sum(load.first, 'html')), '', null);
       add('images (stills), first screen / all', `${kb(sum(load.first, 'image'))} / ${kb(sum(load.all, 'image'))}`, '', null);
       add('WebGL contexts created / lost (full scroll)', `${load.gl.created} / ${load.gl.lost}`, '1 / 0', load.gl.created === 1 && load.gl.lost === 0);
+      add('WebGL start on the main thread (getContext + three\'s setup), after the worker warm-up', `${load.webgl.startMs.toFixed(0)} ms (the worker: ${load.webgl.warmMs.toFixed(0)} ms, ${load.webgl.warmed ? 'context made' : 'no context'})`, '', null);
       add('cumulative layout shift (full scroll)', `${load.cls.toFixed(4)} (${load.shifts} shifts)`, '0.00', Number(load.cls.toFixed(2)) === 0);
       notes.push(`figures after the scroll: ${Object.entries(load.statuses).map(([k, v]) => `${k} ${v}`).join(', ')}`);
     });

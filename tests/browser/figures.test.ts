@@ -6,7 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { frameMatrix, isSpecialOrthogonal, orthonormalFrame, type Vec3 } from '../../src/math/index.ts';
-import { COUNT_WEBGL_CONTEXTS, launchChromium, openPage, scrollThrough, type WatchedPage } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, launchChromium, openPage, scrollThrough, timeLimit, type WatchedPage } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 
@@ -87,6 +87,21 @@ describe('figures on the chapter page', () => {
     expect(gl).toEqual({ created: 1, lost: 0 });
     expect(await page.locator('canvas').count()).toBe(1);
     expect(watched.problems).toEqual([]);
+  });
+
+  it('WebGL starts in a worker first, so the page\'s own context costs its main thread little (src/embed/gpu-warmup.ts)', async () => {
+    const m = await page.evaluate(() => {
+      const one = (name: string) => performance.getEntriesByName(name, 'measure')[0] as PerformanceMeasure | undefined;
+      const warm = one('tg:gpu-warmup');
+      const start = one('tg:webgl-start');
+      return { warmed: warm?.detail ?? null, warmMs: warm?.duration ?? NaN, startMs: start?.duration ?? NaN, count: performance.getEntriesByName('tg:webgl-start').length };
+    });
+    // Without the warm-up this getContext and three's setup take 450–700 ms here (measured); after it, 30–75 ms.
+    const { limit, why } = timeLimit(100, 2);
+    console.log(`[gpu warm-up] worker ${m.warmMs.toFixed(0)} ms (context made: ${m.warmed}); the page's WebGL start ${m.startMs.toFixed(0)} ms on the main thread; limit ${limit.toFixed(0)} ms = ${why}`);
+    expect(m.warmed).toBe(true);
+    expect(m.count).toBe(1); // one renderer for the whole scroll
+    expect(m.startMs).toBeLessThanOrEqual(limit);
   });
 
   it('dragging the arbitrary-axis handle changes state.axis and the live numbers; the frame stays orthonormal', async () => {
