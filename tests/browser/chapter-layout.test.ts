@@ -93,7 +93,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
   });
 
-  it('KaTeX boxes made static and struts unclipped (fewer paint layers) move nothing: every element has the same box as with KaTeX’s own rules', async () => {
+  it('the paint-layer rules (KaTeX boxes static, struts unclipped, section blocks relative) move nothing: every element has the same box without them', async () => {
     const { page, context } = await open(width);
     const result = await page.evaluate(async () => {
       await document.fonts.ready;
@@ -104,17 +104,23 @@ describe.each(WIDTHS)('at %i px', (width) => {
         [...document.querySelectorAll('.katex .katex-base, .katex .vlist')].filter((el) => getComputedStyle(el).position !== 'static').length +
         [...document.querySelectorAll('.katex .vlist > span > .pstrut')].filter((el) => getComputedStyle(el).overflow !== 'visible').length;
       const positionedOurs = layers();
-      const original = document.createElement('style'); // KaTeX's own rules
-      original.textContent = '.katex .katex-base, .katex .vlist { position: relative !important; } .katex .vlist > span > .pstrut { overflow: hidden !important; }';
+      const blocks = () => [...document.querySelectorAll('.chapter section > :not(.equation)')].filter((el) => getComputedStyle(el).position === 'relative').length;
+      const blocksOurs = blocks();
+      const original = document.createElement('style'); // KaTeX's own rules, and the blocks' static position back
+      original.textContent = '.katex .katex-base, .katex .vlist { position: relative !important; } .katex .vlist > span > .pstrut { overflow: hidden !important; } ' +
+        ':where(.chapter section > :not(.equation)) { position: static; }';
       document.head.append(original);
       const theirs = boxes();
       const positionedTheirs = layers();
+      const blocksTheirs = blocks();
       original.remove();
       const moved = all.flatMap((el, i) => (ours[i]!.some((v, k) => Math.abs(v - theirs[i]![k]!) > 1e-3) ? [`${el.tagName.toLowerCase()}.${el.className}`] : []));
-      return { elements: all.length, moved: moved.slice(0, 5), movedCount: moved.length, positionedOurs, positionedTheirs };
+      return { elements: all.length, moved: moved.slice(0, 5), movedCount: moved.length, positionedOurs, positionedTheirs, blocksOurs, blocksTheirs };
     });
     await context.close();
     expect(result.elements).toBeGreaterThan(30_000);
+    expect(result.blocksOurs, 'section blocks made relative').toBeGreaterThan(100);
+    expect(result.blocksTheirs, 'with the rule undone, only blocks positioned by their own rules').toBeLessThan(result.blocksOurs / 4);
     expect(result.positionedOurs, 'our rule applies').toBe(0);
     expect(result.positionedTheirs, 'KaTeX positions or clips them itself').toBeGreaterThan(3_000);
     expect(result.moved, `${result.movedCount} elements moved`).toEqual([]);
