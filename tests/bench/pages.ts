@@ -126,9 +126,10 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
   await page.waitForLoadState('networkidle');
   const r = await page.evaluate(() => {
     const w = window as unknown as { __gl: { created: number; lost: number }; __cls: number; __shifts: number };
-    const one = (name: string) => performance.getEntriesByName(name, 'measure')[0] as PerformanceMeasure | undefined;
-    const warm = one('tg:gpu-warmup');
-    const webgl = { startMs: one('tg:webgl-start')?.duration ?? NaN, warmMs: warm?.duration ?? NaN, warmed: warm?.detail === true };
+    // (no named functions in here: tsx would wrap them in a helper the page does not have)
+    const warm = performance.getEntriesByName('tg:gpu-warmup', 'measure')[0] as PerformanceMeasure | undefined;
+    const start = performance.getEntriesByName('tg:webgl-start', 'measure')[0];
+    const webgl = { startMs: start?.duration ?? NaN, warmMs: warm?.duration ?? NaN, warmed: warm?.detail === true };
     return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts, webgl };
   });
   await context.close();

@@ -89,21 +89,6 @@ describe('figures on the chapter page', () => {
     expect(watched.problems).toEqual([]);
   });
 
-  it('WebGL starts in a worker first, so the page\'s own context costs its main thread little (src/embed/gpu-warmup.ts)', async () => {
-    const m = await page.evaluate(() => {
-      const one = (name: string) => performance.getEntriesByName(name, 'measure')[0] as PerformanceMeasure | undefined;
-      const warm = one('tg:gpu-warmup');
-      const start = one('tg:webgl-start');
-      return { warmed: warm?.detail ?? null, warmMs: warm?.duration ?? NaN, startMs: start?.duration ?? NaN, count: performance.getEntriesByName('tg:webgl-start').length };
-    });
-    // Without the warm-up this getContext and three's setup take 450–700 ms here (measured); after it, 30–75 ms.
-    const { limit, why } = timeLimit(100, 2);
-    console.log(`[gpu warm-up] worker ${m.warmMs.toFixed(0)} ms (context made: ${m.warmed}); the page's WebGL start ${m.startMs.toFixed(0)} ms on the main thread; limit ${limit.toFixed(0)} ms = ${why}`);
-    expect(m.warmed).toBe(true);
-    expect(m.count).toBe(1); // one renderer for the whole scroll
-    expect(m.startMs).toBeLessThanOrEqual(limit);
-  });
-
   it('dragging the arbitrary-axis handle changes state.axis and the live numbers; the frame stays orthonormal', async () => {
     const sel = 'tg-figure[name="arbitrary-axis"]';
     await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
@@ -259,6 +244,32 @@ describe('each figure on the embed page, light and dark (screenshots for people 
         expect(after, `${name} at ${width}px`).toBeCloseTo(before, 0);
       }
       await w.close();
+    }
+  });
+});
+
+describe('WebGL start-up (src/embed/gpu-warmup.ts)', () => {
+  it('starts in a worker first, so the page\'s own context costs its main thread little', async () => {
+    // A fresh browser: its GPU process has not started WebGL yet (a second page of one browser would find it warm).
+    const browser = await launchChromium();
+    try {
+      const w = await openPage(browser, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      expect(await waitSettled(w.page, 'tg-figure')).toBe('live');
+      const m = await w.page.evaluate(() => {
+        const warm = performance.getEntriesByName('tg:gpu-warmup', 'measure')[0] as PerformanceMeasure | undefined;
+        const start = performance.getEntriesByName('tg:webgl-start', 'measure');
+        return { warmed: warm?.detail ?? null, warmMs: warm?.duration ?? NaN, startMs: start[0]?.duration ?? NaN, starts: start.length };
+      });
+      // Without the warm-up, getContext and three's setup take 250–700 ms here on an idle page (measured); after it, 30–75 ms.
+      const { limit, why } = timeLimit(100, 2);
+      console.log(`[gpu warm-up] the worker ${m.warmMs.toFixed(0)} ms (context made: ${m.warmed}); then the page's WebGL start ${m.startMs.toFixed(0)} ms on the main thread; limit ${limit.toFixed(0)} ms = ${why}`);
+      expect(m.warmed).toBe(true);
+      expect(m.starts).toBe(1);
+      expect(m.startMs).toBeLessThanOrEqual(limit);
+      expect(w.problems).toEqual([]);
+      await w.close();
+    } finally {
+      await browser.close();
     }
   });
 });
