@@ -10,7 +10,8 @@
 //   - JS heap growth over 5,000 drag moves (CDP HeapProfiler.collectGarbage + Runtime.getHeapUsage, after the first
 //     500 and after 5,000);
 //   - Lighthouse 12 (performance, accessibility, best practices, SEO) with the desktop and the mobile (default) presets,
-//     each the median of 3 runs, on a Chromium launched here with a remote-debugging port.
+//     each the median of 3 runs, on a Chromium launched here with a remote-debugging port; then the same presets'
+//     performance on the embed page (embed.html, what an iframe shows), for comparison (no budget).
 // Then how it was run (Node, Chromium, CPU and load, flags, date).
 //
 // Environment: BENCH_DIST=dir   use an existing build instead of building;
@@ -412,26 +413,33 @@ async function main(): Promise<void> {
     await browser.close();
   }
 
+  // The chapter carries the issue's budgets; the embed page (what an iframe shows) is measured for comparison.
+  const lighthousePages = [
+    { label: '', url, budgets: true },
+    { label: ', embed page', url: `${url}embed.html#figure=arbitrary-axis`, budgets: false },
+  ];
   if (LH_RUNS > 0) {
-    for (const preset of ['desktop', 'mobile'] as const) {
-      log(`lighthouse, ${preset}, ${LH_RUNS} run(s)…`);
-      const runs = await lighthouseRuns(url, preset, LH_RUNS, notes);
+    for (const target of lighthousePages) for (const preset of ['desktop', 'mobile'] as const) {
+      const name = `Lighthouse ${preset}${target.label}`;
+      log(`${name}, ${LH_RUNS} run(s)…`);
+      const runs = await lighthouseRuns(target.url, preset, LH_RUNS, notes);
       if (!runs.length) {
-        add(`Lighthouse ${preset}`, 'FAILED (no run finished)', '', false);
+        add(name, 'FAILED (no run finished)', '', false);
         continue;
       }
       const med = Object.fromEntries(CATEGORIES.map((c) => [c, median(runs.map((r) => r.scores[c] ?? NaN))])) as Record<Category, number>;
       const want = (c: Category) => (preset === 'mobile' && c === 'performance' ? 0.95 : 1);
       for (const c of CATEGORIES) {
-        const budget = preset === 'mobile' && c !== 'performance' ? '' : `${preset === 'mobile' ? '≥ 95' : '100'}`;
-        add(`Lighthouse ${preset}: ${c} (median of ${runs.length})`, `${fmtScore(med[c])}  [${runs.map((r) => fmtScore(r.scores[c])).join(', ')}]`, budget, budget ? med[c] >= want(c) : null);
+        if (!target.budgets && c !== 'performance') continue; // the embed page: its performance only
+        const budget = !target.budgets || (preset === 'mobile' && c !== 'performance') ? '' : `${preset === 'mobile' ? '≥ 95' : '100'}`;
+        add(`${name}: ${c} (median of ${runs.length})`, `${fmtScore(med[c])}  [${runs.map((r) => fmtScore(r.scores[c])).join(', ')}]`, budget, budget ? med[c] >= want(c) : null);
       }
-      add(`Lighthouse ${preset}: FCP / LCP / TBT / SI (median)`, `${(median(runs.map((r) => r.fcp)) / 1000).toFixed(1)} s / ${(median(runs.map((r) => r.lcp)) / 1000).toFixed(1)} s / ${median(runs.map((r) => r.tbt)).toFixed(0)} ms / ${(median(runs.map((r) => r.si)) / 1000).toFixed(1)} s`, '', null);
+      add(`${name}: FCP / LCP / TBT / SI (median)`, `${(median(runs.map((r) => r.fcp)) / 1000).toFixed(1)} s / ${(median(runs.map((r) => r.lcp)) / 1000).toFixed(1)} s / ${median(runs.map((r) => r.tbt)).toFixed(0)} ms / ${(median(runs.map((r) => r.si)) / 1000).toFixed(1)} s`, '', null);
       const misses = [...new Set(runs.flatMap((r) => r.misses.map((m) => m.replace(/ [\d.]+( \(.*\))?$/, ''))))];
-      if (misses.length) notes.push(`Lighthouse ${preset}, audits below 1 in some run: ${misses.join('; ')}`);
-      notes.push(`Lighthouse ${preset}, where the time went (last run): ${runs.at(-1)!.diagnostics}`);
+      if (misses.length) notes.push(`${name}, audits below 1 in some run: ${misses.join('; ')}`);
+      notes.push(`${name}, where the time went (last run): ${runs.at(-1)!.diagnostics}`);
       const warnings = [...new Set(runs.flatMap((r) => r.warnings))];
-      if (warnings.length) notes.push(`Lighthouse ${preset} warnings: ${warnings.join(' | ').slice(0, 600)}`);
+      if (warnings.length) notes.push(`${name} warnings: ${warnings.join(' | ').slice(0, 600)}`);
     }
   }
   await server.close();
