@@ -1,9 +1,12 @@
 // Starts WebGL in the GPU process from a worker, before the page makes its one context on the main thread.
 //
 // The first WebGL context a browser makes starts the graphics driver (here SwiftShader) in the GPU process, and the
-// page's main thread waits for it inside getContext: 0.25–1.4 s of one task on this 2-core machine (the "WebGL
-// start" in Lighthouse's long tasks). Made in a worker first, that wait falls on the worker; the page's own
-// getContext then takes 20–40 ms (measured with a page that times getContext cold and after a worker's context).
+// page's main thread waits for it inside getContext: 0.25–1.4 s of one task on this 2-core machine, on load for a
+// page whose figure is in view (embed.html), or in the middle of a scroll on the chapter. Made in a worker first, that
+// wait falls on the worker; the page's own getContext then takes 20–40 ms, and with three's setup 30–75 ms (measured:
+// a page that times getContext cold and after a worker's context; the measures below; tests/browser/figures.test.ts).
+// The first frame still waits ~250 ms for three's shaders: compiling a small program in the worker does not shorten
+// it (tried), and SwiftShader has no KHR_parallel_shader_compile for three's compileAsync.
 // The worker's context is released (WEBGL_lose_context) and the worker ends before the page creates its own, so the
 // page never holds two. Purely an optimization: wherever a worker cannot run (a script-tag embed on another origin,
 // a CSP without workers, no OffscreenCanvas WebGL), or it does not answer in time, the page goes on without it.
