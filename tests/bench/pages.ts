@@ -23,7 +23,7 @@ import { cpus, loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
-import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, launchChromium, scrollThrough } from '../browser/harness.ts';
+import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, launchChromium, readWebglStart, scrollThrough, type WebglStart } from '../browser/harness.ts';
 import { startStaticServer } from '../browser/server.ts';
 import { dragThenPeer, PEER_RATIO, twoFrames, type AxisDrag } from '../browser/drag-cost.ts';
 
@@ -92,8 +92,7 @@ interface PageLoad {
   gl: { created: number; lost: number };
   cls: number;
   shifts: number;
-  /** The measures of src/embed/gpu-warmup.ts and src/scenes/renderer.ts. */
-  webgl: { startMs: number; warmMs: number; warmed: boolean };
+  webgl: WebglStart;
   statuses: Record<string, string>;
 }
 
@@ -127,14 +126,11 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
   await page.waitForLoadState('networkidle');
   const r = await page.evaluate(() => {
     const w = window as unknown as { __gl: { created: number; lost: number }; __cls: number; __shifts: number };
-    // (no named functions in here: tsx would wrap them in a helper the page does not have)
-    const warm = performance.getEntriesByName('tg:gpu-warmup', 'measure')[0] as PerformanceMeasure | undefined;
-    const start = performance.getEntriesByName('tg:webgl-start', 'measure')[0];
-    const webgl = { startMs: start?.duration ?? NaN, warmMs: warm?.duration ?? NaN, warmed: warm?.detail === true };
-    return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts, webgl };
+    return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts };
   });
+  const webgl = await readWebglStart(page);
   await context.close();
-  return { first, all: [...loaded], ...r, statuses };
+  return { first, all: [...loaded], ...r, webgl, statuses };
 }
 
 // ── the drag ────────────────────────────────────────────────────────────────────────────────────────────────

@@ -6,7 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { frameMatrix, isSpecialOrthogonal, orthonormalFrame, type Vec3 } from '../../src/math/index.ts';
-import { COUNT_WEBGL_CONTEXTS, launchChromium, openPage, scrollThrough, timeLimit, type WatchedPage } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, launchChromium, openPage, readWebglStart, scrollThrough, timeLimit, type WatchedPage } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 
@@ -255,11 +255,7 @@ describe('WebGL start-up (src/embed/gpu-warmup.ts)', () => {
     try {
       const w = await openPage(browser, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
       expect(await waitSettled(w.page, 'tg-figure')).toBe('live');
-      const m = await w.page.evaluate(() => {
-        const warm = performance.getEntriesByName('tg:gpu-warmup', 'measure')[0] as PerformanceMeasure | undefined;
-        const start = performance.getEntriesByName('tg:webgl-start', 'measure');
-        return { warmed: warm?.detail ?? null, warmMs: warm?.duration ?? NaN, startMs: start[0]?.duration ?? NaN, starts: start.length };
-      });
+      const m = await readWebglStart(w.page);
       // Without the warm-up, getContext and three's setup take 250–700 ms here on an idle page (measured); after it, 30–75 ms.
       const { limit, why } = timeLimit(100, 2);
       console.log(`[gpu warm-up] the worker ${m.warmMs.toFixed(0)} ms (context made: ${m.warmed}); then the page's WebGL start ${m.startMs.toFixed(0)} ms on the main thread; limit ${limit.toFixed(0)} ms = ${why}`);
