@@ -155,7 +155,7 @@ async function openFlagship(browser: Browser, url: string): Promise<{ page: Page
   return { page, cdp, errors, close: () => context.close() };
 }
 
-/** 300 real pointer moves (page.mouse → CDP Input), each awaited, after 20 warm-up moves; then the peer, same moves. */
+/** 300 real pointer moves (CDP Input.dispatchMouseEvent), each awaited, after 20 warm-up moves; then the peer, same moves. */
 async function measureDrag(page: Page, cdp: CDPSession): Promise<Drag> {
   // The peer in the same run: one canvas of the stage's size and place, cleared on each of the same moves.
   const { figure, peer } = await dragThenPeer(page, cdp, page.context().browser()!, VIEWPORT, pathPoint, FIG);

@@ -126,6 +126,42 @@ describe.each(WIDTHS)('at %i px', (width) => {
     expect(result.moved, `${result.movedCount} elements moved`).toEqual([]);
   });
 
+  it('the blocks made stacking contexts for paint (isolation) are the section blocks without a figure and the formulas, never a figure’s ancestor or an equation box', async () => {
+    const { page, context } = await open(width);
+    const r = await page.evaluate(() => {
+      const isolated = (el: Element) => getComputedStyle(el).isolation === 'isolate';
+      const describe = (el: Element) => `${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ''}`;
+      const blocks = [...document.querySelectorAll('.chapter section > *')];
+      // A stacking context round a figure would put the shared canvas (z-index 1, at the root) over its labels.
+      const figureAncestors = [...document.querySelectorAll('tg-figure')].flatMap((f) => {
+        const out: string[] = [];
+        for (let el = f.parentElement; el && el !== document.documentElement; el = el.parentElement) {
+          const s = getComputedStyle(el);
+          if (s.isolation === 'isolate' || s.zIndex !== 'auto' || s.transform !== 'none' || s.opacity !== '1' || s.filter !== 'none' || s.contain !== 'none') out.push(`${describe(el)} holding ${f.getAttribute('name')}`);
+        }
+        return out;
+      });
+      return {
+        blocks: blocks.length,
+        isolatedBlocks: blocks.filter(isolated).length,
+        figureBlocks: blocks.filter((b) => b.querySelector('tg-figure')).length,
+        figureAncestors,
+        equations: [...document.querySelectorAll('.equation, .eq-body')].filter(isolated).map(describe),
+        formulas: [...document.querySelectorAll('.equation .katex-display')].filter((el) => !isolated(el)).length,
+        captions: [...document.querySelectorAll('.chapter figure > figcaption')].filter((el) => !isolated(el)).length,
+      };
+    });
+    await context.close();
+    expect(r.figureAncestors).toEqual([]);
+    expect(r.equations, 'equation boxes isolated (their scroller would be composited)').toEqual([]);
+    expect(r.figureBlocks).toBe(13);
+    // every section block but the figures' and the equations' (70 of them)
+    expect(r.isolatedBlocks).toBeGreaterThan(r.blocks - r.figureBlocks - 80);
+    expect(r.isolatedBlocks).toBeGreaterThan(150);
+    expect(r.formulas, 'formulas left without isolation').toBe(0);
+    expect(r.captions, 'figure captions left without isolation').toBe(0);
+  });
+
   it('has the contents (sidebar when wide, a menu when narrow) and marks the section being read', async () => {
     const { page, context } = await open(width);
     const side = page.locator('.toc-side');

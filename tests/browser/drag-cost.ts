@@ -1,4 +1,4 @@
-// What a drag costs the main thread (CDP Performance.getMetrics around awaited page.mouse moves), for the page tests
+// What a drag costs the main thread (CDP Performance.getMetrics around awaited CDP mouse moves), for the page tests
 // and `npm run bench:pages` alike, and the drag budget's peer, measured in the same browser in the same run: the
 // least any live WebGL figure does on a pointermove — one antialiased canvas the size of the figure's stage, cleared
 // in the next animation frame — and nothing else. On this 2-core machine with software GL that alone costs more
@@ -27,6 +27,31 @@ type MetricName = (typeof METRICS)[number];
 async function metrics(cdp: CDPSession): Promise<Record<MetricName, number>> {
   const { metrics: list } = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
   return Object.fromEntries(METRICS.map((n) => [n, list.find((m) => m.name === n)?.value ?? NaN])) as Record<MetricName, number>;
+}
+
+/**
+ * A mouse that sends CDP Input.dispatchMouseEvent itself, each call awaited: the same real input as page.mouse, without
+ * what Playwright adds to every move made with a button held. To notice an HTML drag-and-drop, Playwright's move
+ * runs a script in every frame before the move and another after it (that one waits for a setTimeout), and turns drag
+ * interception on and off: four more round trips and three more tasks on the page's main thread, all counted in its
+ * TaskDuration as if the page had spent them. Measured both ways in one run (2026-12-17), page.mouse added 1.5–3.6 ms
+ * per move to the figure and to the peer alike (the peer: 4.8–5.3 ms per move with it, 3.2–3.7 without).
+ */
+export interface RawMouse {
+  move(x: number, y: number): Promise<void>;
+  down(): Promise<void>;
+  up(): Promise<void>;
+}
+
+export function rawMouse(cdp: CDPSession): RawMouse {
+  let x = 0, y = 0, buttons = 0;
+  const send = (type: 'mouseMoved' | 'mousePressed' | 'mouseReleased', button: 'none' | 'left') =>
+    cdp.send('Input.dispatchMouseEvent', { type, x, y, button, buttons, clickCount: type === 'mouseMoved' ? 0 : 1, pointerType: 'mouse' }).then(() => undefined);
+  return {
+    move: (nx, ny) => { x = nx; y = ny; return send('mouseMoved', buttons ? 'left' : 'none'); },
+    down: () => { buttons = 1; return send('mousePressed', 'left'); },
+    up: () => { buttons = 0; return send('mouseReleased', 'left'); },
+  };
 }
 
 /** Resolves after two animation frames (the second one has drawn what the first scheduled). */
@@ -65,7 +90,7 @@ export interface AxisDrag extends DragCost {
 }
 
 /**
- * Drags the figure's `axis` handle with real input (page.mouse → CDP Input.dispatchMouseEvent, each move awaited):
+ * Drags the figure's `axis` handle with real input (CDP Input.dispatchMouseEvent, each move awaited; see rawMouse):
  * presses on the handle, `warm` moves not counted, then `n` counted along `path(start, i)` (i = warm+1 … warm+n),
  * waits for the last frame and lets go. `cdp` must have Performance enabled.
  */
@@ -85,9 +110,10 @@ export async function measureAxisDrag(page: Page, cdp: CDPSession, path: (p: { x
     addEventListener('pointermove', () => (g.__t0 = performance.now()), true);
     addEventListener('pointermove', () => g.__moves.push(performance.now() - g.__t0));
   });
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
-  for (let i = 1; i <= warm; i++) await page.mouse.move(...path(p, i)); // JIT, first frames: not counted
+  const mouse = rawMouse(cdp);
+  await mouse.move(p.x, p.y);
+  await mouse.down();
+  for (let i = 1; i <= warm; i++) await mouse.move(...path(p, i)); // JIT, first frames: not counted
   await twoFrames(page);
   await page.evaluate(() => {
     const g = window as unknown as { __longest: number; __moves: number[] };
@@ -95,10 +121,10 @@ export async function measureAxisDrag(page: Page, cdp: CDPSession, path: (p: { x
     g.__moves = [];
   });
   const cost = await measureMoves(cdp, n, async () => {
-    for (let i = warm + 1; i <= warm + n; i++) await page.mouse.move(...path(p, i));
+    for (let i = warm + 1; i <= warm + n; i++) await mouse.move(...path(p, i));
     await twoFrames(page); // the last frame draws
   });
-  await page.mouse.up();
+  await mouse.up();
   const m = await page.evaluate(() => {
     const g = window as unknown as { __longest: number; __moves: number[] };
     const s = [...g.__moves].sort((a, b) => a - b);
@@ -134,16 +160,17 @@ export async function peerDragCost(browser: Browser, viewport: { width: number; 
     await page.setContent(PEER_HTML(box));
     const cdp = await context.newCDPSession(page);
     await cdp.send('Performance.enable');
-    await page.mouse.move(...path(1));
-    await page.mouse.down();
-    for (let i = 2; i <= warm; i++) await page.mouse.move(...path(i));
+    const mouse = rawMouse(cdp);
+    await mouse.move(...path(1));
+    await mouse.down();
+    for (let i = 2; i <= warm; i++) await mouse.move(...path(i));
     const cost = await measureMoves(cdp, n, async () => {
-      for (let i = warm + 1; i <= warm + n; i++) await page.mouse.move(...path(i));
+      for (let i = warm + 1; i <= warm + n; i++) await mouse.move(...path(i));
       await twoFrames(page);
     });
     const frames = await page.evaluate(() => (window as unknown as { __peerFrames(): number }).__peerFrames());
     if (frames < n / 2) throw new Error(`the peer drew only ${frames} frames for ${n + warm} moves`);
-    await page.mouse.up();
+    await mouse.up();
     return cost;
   } finally {
     await context.close();

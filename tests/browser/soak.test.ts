@@ -238,7 +238,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
   }, 60_000);
 
   it('dragging the axis: ≤ 2 ms of main-thread time per pointermove over 300 moves, no task over 50 ms', async () => {
-    // Real input (page.mouse → CDP Input.dispatchMouseEvent), each move awaited, as the budget defines it.
+    // Real input (CDP Input.dispatchMouseEvent, each move awaited; drag-cost.ts's rawMouse), as the budget defines it.
     await page.waitForTimeout(300);
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state.axis);
     const longTask = timeLimit(50);
