@@ -145,6 +145,8 @@ describe.each(WIDTHS)('at %i px', (width) => {
         blocks: blocks.length,
         isolatedBlocks: blocks.filter(isolated).length,
         figureBlocks: blocks.filter((b) => b.querySelector('tg-figure')).length,
+        // the rule's blocks: every section block that is neither an equation nor holds a figure
+        missed: blocks.filter((b) => !b.matches('.equation') && !b.querySelector('tg-figure') && !isolated(b)).map(describe),
         figureAncestors,
         equations: [...document.querySelectorAll('.equation, .eq-body')].filter(isolated).map(describe),
         formulas: [...document.querySelectorAll('.equation .katex-display')].filter((el) => !isolated(el)).length,
@@ -155,8 +157,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
     expect(r.figureAncestors).toEqual([]);
     expect(r.equations, 'equation boxes isolated (their scroller would be composited)').toEqual([]);
     expect(r.figureBlocks).toBe(13);
-    // every section block but the figures' and the equations' (70 of them)
-    expect(r.isolatedBlocks).toBeGreaterThan(r.blocks - r.figureBlocks - 80);
+    expect(r.missed, 'section blocks left without isolation').toEqual([]);
     expect(r.isolatedBlocks).toBeGreaterThan(150);
     expect(r.formulas, 'formulas left without isolation').toBe(0);
     expect(r.captions, 'figure captions left without isolation').toBe(0);
