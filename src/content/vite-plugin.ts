@@ -1,5 +1,5 @@
 // Vite plugin: renders chapters/ into the chapter page (dev and build), ships KaTeX's CSS with woff2 fonts only,
-// preloads the first screen's two faces, and adds the tiny theme script that must run before first paint.
+// preloads the first screen's two faces, and adds the tiny boot script that must run before first paint.
 //
 // Content errors fail `vite build` with file:line; in dev they are shown on the page. TG_CONTENT_ERRORS=warn turns
 // them into warnings for a build of a chapter that is still being written.
@@ -15,8 +15,13 @@ export interface ChapterPluginOptions {
   dir: string;
 }
 
-const BOOT_SOURCE = resolve(import.meta.dirname, '../app/theme-boot.js');
-const BOOT_DEV_URL = '/@tg/theme-boot.js';
+/** Classic scripts that must run before first paint, each with its own job, sent as ONE blocking script (the CSP
+ *  forbids inline ones, and each extra blocking request delays the first paint): the remembered theme, and the
+ *  first layout in slices. */
+const BOOT_SOURCES = ['../app/theme-boot.js', '../app/reveal-boot.js'].map((f) => resolve(import.meta.dirname, f));
+const BOOT_DEV_URL = '/@tg/boot.js';
+/** The boot sources joined, without their whole-line comments (they are read here, not by the browser). */
+const bootSource = () => BOOT_SOURCES.map((f) => readFileSync(f, 'utf8').replace(/^[ \t]*\/\/.*\n/gm, '')).join('\n');
 /** Faces the first screen needs (body math is Main-Regular + Math-Italic); the rest load when used. */
 const PRELOAD_FACES = ['KaTeX_Main-Regular', 'KaTeX_Math-Italic'];
 
@@ -66,10 +71,11 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
       buildStart() {
         cached = null;
         for (const file of chapter().files) this.addWatchFile(file);
+        for (const file of BOOT_SOURCES) this.addWatchFile(file);
         if (config.command === 'build') {
-          const source = readFileSync(BOOT_SOURCE, 'utf8');
+          const source = bootSource();
           const hash = createHash('sha256').update(source).digest('base64url').slice(0, 8);
-          bootFile = `assets/theme-boot-${hash}.js`;
+          bootFile = `assets/boot-${hash}.js`;
           this.emitFile({ type: 'asset', fileName: bootFile, source });
         }
       },
@@ -85,7 +91,7 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
         server.watcher.on('unlink', onChange);
         server.middlewares.use(BOOT_DEV_URL, (_req, res) => {
           res.setHeader('Content-Type', 'text/javascript; charset=utf-8');
-          res.end(readFileSync(BOOT_SOURCE, 'utf8'));
+          res.end(bootSource());
         });
       },
       transformIndexHtml: {

@@ -23,7 +23,7 @@ import { cpus, loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
-import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, launchChromium, readWebglStart, scrollThrough, type WebglStart } from '../browser/harness.ts';
+import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, readWebglStart, scrollThrough, type WebglStart } from '../browser/harness.ts';
 import { startStaticServer } from '../browser/server.ts';
 import { dragThenPeer, PEER_RATIO, twoFrames, type AxisDrag } from '../browser/drag-cost.ts';
 
@@ -107,7 +107,7 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
     const len = Number(r.headers()['content-length'] ?? NaN); // the server sends the gzip length for what it gzips
     loaded.push({ url: r.url(), kind: kindOf(r.url(), r.request().resourceType()), bytes: Number.isFinite(len) ? len : 0 });
   });
-  await page.goto(url, { waitUntil: 'load' });
+  await gotoPage(page, url);
   await page.waitForLoadState('networkidle');
   await page.waitForTimeout(1500);
   const first = [...loaded];
@@ -146,7 +146,7 @@ async function openFlagship(browser: Browser, url: string): Promise<{ page: Page
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => (m.type() === 'error' ? errors.push(m.text()) : undefined));
-  await page.goto(url, { waitUntil: 'load' });
+  await gotoPage(page, url);
   await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), FIG);
   await page.waitForFunction((s) => (document.querySelector(s) as Fig | null)?.status === 'live', FIG, { timeout: 60_000 });
   await page.waitForTimeout(1000);

@@ -5,7 +5,7 @@ import { mkdirSync, readFileSync, readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
-import { launchChromium, scrollThrough } from './harness.ts';
+import { gotoPage, launchChromium, scrollThrough } from './harness.ts';
 
 const DIST = inject('distDir'); // what global-setup built
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
@@ -54,7 +54,7 @@ async function open(width: number, options: { colorScheme?: 'light' | 'dark'; co
     if (m.type() === 'error' && /Content Security Policy|Refused to/.test(m.text())) errors.push(m.text());
   });
   await page.addInitScript(RECORDER);
-  await page.goto(url, { waitUntil: 'load' });
+  await gotoPage(page, url);
   return { page, context, errors };
 }
 

@@ -8,7 +8,7 @@ import type { Browser, BrowserContext, BrowserContextOptions, Frame, Page } from
 import { afterAll, beforeAll, describe, expect, inject, it, vi } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
-import { COUNT_WEBGL_CONTEXTS, launchChromium, timeLimit } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, timeLimit } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 // Waits for the page are generous (the machine may be busy with other work); what is timed is timed explicitly.
@@ -595,7 +595,7 @@ describe('the chapter and the embed page under the CSP, loading nothing from ano
     it(`${label}: CSP header sent, no violation, no console problem, every request same-origin`, async () => {
       const w = await watch(browser);
       try {
-        const response = await w.page.goto(`${siteUrl}${path}`, { waitUntil: 'load' });
+        const response = await gotoPage(w.page, `${siteUrl}${path}`);
         expect(response!.headers()['content-security-policy']).toMatch(/default-src 'self'/);
         const sel = label === 'chapter' ? 'tg-figure[name="arbitrary-axis"]' : 'tg-figure';
         await w.page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
@@ -623,7 +623,7 @@ describe('the site served under a sub-path (/course/book/)', () => {
     ] as const) {
       const w = await watch(browser);
       try {
-        await w.page.goto(url, { waitUntil: 'load' });
+        await gotoPage(w.page, url);
         // A #figure= link scrolls to its figure by itself (smoothly; another scroll now would fight it).
         if (!url.includes('#figure=')) await w.page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
         expect(await settled(w.page, sel), label).toBe('live');
@@ -681,7 +681,7 @@ describe('the Share dialog on the chapter page', () => {
   beforeAll(async () => {
     w = await watch(browser, { viewport: { width: 1440, height: 900 }, permissions: ['clipboard-read', 'clipboard-write'] });
     page = w.page;
-    await page.goto(siteUrl, { waitUntil: 'load' });
+    await gotoPage(page, siteUrl);
   });
   afterAll(async () => {
     await w?.close();
@@ -814,7 +814,7 @@ describe('the Share dialog on the chapter page', () => {
     const link = await page.evaluate(() => (document.getElementById('share-link') as HTMLInputElement).value);
     const v = await watch(browser, { viewport: { width: 1440, height: 900 } });
     try {
-      await v.page.goto(link, { waitUntil: 'load' });
+      await gotoPage(v.page, link);
       await expect.poll(() => v.page.evaluate((s) => (document.querySelector(s) as Fig).state?.axis, sel)).toEqual([1, 1, 0]);
       expect(await v.page.evaluate((s) => (document.querySelector(s) as Fig).state.angle as number, sel)).toBeCloseTo(Math.PI / 6, 12);
       await expect
@@ -864,7 +864,7 @@ describe('the Share dialog on the chapter page', () => {
       it(`screenshot of the dialog at ${width} px, ${colorScheme} (for people to look at); it fits the screen`, async () => {
         const v = await watch(browser, { viewport: { width, height: width < 600 ? 720 : 900 }, colorScheme });
         try {
-          await v.page.goto(siteUrl, { waitUntil: 'load' });
+          await gotoPage(v.page, siteUrl);
           await v.page.evaluate((s) => (document.querySelector(s) as Fig).setState({ axis: '1 1 0', angle: '30deg' }), sel);
           await v.page.evaluate((b) => document.querySelector(b)!.scrollIntoView({ block: 'center' }), button);
           await v.page.waitForTimeout(300);

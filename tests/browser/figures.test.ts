@@ -6,7 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { frameMatrix, isSpecialOrthogonal, orthonormalFrame, type Vec3 } from '../../src/math/index.ts';
-import { COUNT_WEBGL_CONTEXTS, launchChromium, openPage, readWebglStart, scrollThrough, timeLimit, type WatchedPage } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, openPage, readWebglStart, scrollThrough, timeLimit, type WatchedPage } from './harness.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 
@@ -198,7 +198,7 @@ async function openPageWithInit(browser: Browser, url: string): Promise<WatchedP
     if (msg.type() === 'error' || msg.type() === 'warning') problems.push(`console.${msg.type()}: ${msg.text()} (${msg.location().url})`);
   });
   page.on('pageerror', (error) => problems.push(`uncaught: ${error.message}`));
-  await page.goto(url, { waitUntil: 'load' });
+  await gotoPage(page, url);
   return { page, problems, close: () => context.close() };
 }
 

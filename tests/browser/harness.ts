@@ -1,6 +1,6 @@
 // What every page test shares: the Chromium launcher and a page that records console problems and uncaught errors.
 import { cpus, loadavg } from 'node:os';
-import type { Browser, BrowserContextOptions, Page } from 'playwright-core';
+import type { Browser, BrowserContextOptions, Page, Response } from 'playwright-core';
 export { launchChromium, chromiumPath, CHROMIUM_FLAGS } from './chromium.ts';
 
 export interface WatchedPage {
@@ -19,8 +19,28 @@ export async function openPage(browser: Browser, url: string, options: BrowserCo
     if (msg.type() === 'error' || msg.type() === 'warning') problems.push(`console.${msg.type()}: ${msg.text()}`);
   });
   page.on('pageerror', (error) => problems.push(`uncaught: ${error.message}`));
-  await page.goto(url, { waitUntil: 'load' });
+  await gotoPage(page, url);
   return { page, problems, close: () => context.close() };
+}
+
+/**
+ * Opens `url` and waits for its load event and, on the chapter, until the chapter has laid itself out: from
+ * DOMContentLoaded on it brings its blocks in a few at a time (src/app/reveal-boot.js), so a test that scrolls a
+ * figure into view right after the load event could otherwise find that figure not laid out yet.
+ */
+export async function gotoPage(page: Page, url: string): Promise<Response | null> {
+  const response = await page.goto(url, { waitUntil: 'load' });
+  await chapterLaidOut(page);
+  return response;
+}
+
+/** Resolves once the chapter's sliced first layout is done (at once on any other page, or with the slicing off). */
+export async function chapterLaidOut(page: Page, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(
+    () => !document.documentElement.classList.contains('tg-later') || document.documentElement.hasAttribute('data-tg-laid-out'),
+    null,
+    { timeout, polling: 50 },
+  );
 }
 
 /**
