@@ -8,8 +8,8 @@
 // seconds, and nothing moves (blocks only ever appear below what is laid out; the footer comes last).
 //
 // While the slices run, the chapter keeps a reserved height a few screens past what is laid out, raised in steps of
-// STEP_SCREENS screens: a page whose height changed with every slice had its whole frame redrawn every frame, which
-// doubled the GPU process's work during the slices (SwiftShader: 3.3–4.5 s of CPU instead of 1.2 s, measured).
+// STEP_SCREENS screens: with a height that changed at every slice, the GPU process (SwiftShader here) spent 3.3–4.5 s
+// of CPU during the load instead of 1.5–2.1 s (measured, interleaved runs).
 // A reader who scrolls to where nothing is laid out yet gets the rest at once.
 //
 // The whole page is laid out at once instead, before it is needed:
