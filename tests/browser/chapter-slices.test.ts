@@ -152,6 +152,21 @@ describe('what the reader asks for comes at once', () => {
     }
   });
 
+  it('a fragment typed while blocks are left out: laid out at once, at its target; a malformed one throws nothing', async () => {
+    const { page, context, errors } = await open(1440, '', 'domcontentloaded');
+    try {
+      expect(await laidOut(page)).toBe(false);
+      await page.evaluate(() => (location.hash = '#%E0%A4%A'));
+      await expect.poll(() => laidOut(page)).toBe(true);
+      await page.evaluate(() => (location.hash = '#eq-6.60'));
+      await expect.poll(() => topOf(page, 'eq-6.60')).toBeLessThan(900);
+      expect(await topOf(page, 'eq-6.60')).toBeGreaterThanOrEqual(-2);
+      expect(errors).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+
   it('End before the end scrolls to the real end of the chapter', async () => {
     const { page, context } = await open(1440, '', 'domcontentloaded');
     try {
