@@ -16,13 +16,13 @@ afterAll(async () => {
   await browser?.close();
 });
 
+type Rec = { atDcl: number | null; laterAtDcl: boolean; frames: number[]; heights: number[]; shifts: number; events: number; scripts: Array<{ url: string; ms: number }> };
+
 /** Before any page script: what the page looks like at DOMContentLoaded and at each frame, its shifts and its slow frames' scripts. */
 const RECORDER = () => {
-  const w = window as unknown as {
-    __rec: { atDcl: number | null; laterAtDcl: boolean; frames: number[]; heights: number[]; shifts: number; events: number; scripts: Array<{ url: string; ms: number }> };
-  };
   const shown = () => document.querySelectorAll('.chapter > section > .tg-in').length;
-  const rec = (w.__rec = { atDcl: null, laterAtDcl: false, frames: [], heights: [], shifts: 0, events: 0, scripts: [] });
+  const rec: Rec = { atDcl: null, laterAtDcl: false, frames: [], heights: [], shifts: 0, events: 0, scripts: [] };
+  (window as unknown as { __rec: Rec }).__rec = rec;
   document.addEventListener('DOMContentLoaded', () => {
     rec.atDcl = shown();
     rec.laterAtDcl = document.documentElement.classList.contains('tg-later');
@@ -43,7 +43,6 @@ const RECORDER = () => {
     }
   }).observe({ type: 'long-animation-frame', buffered: true });
 };
-type Rec = { atDcl: number | null; laterAtDcl: boolean; frames: number[]; heights: number[]; shifts: number; events: number; scripts: Array<{ url: string; ms: number }> };
 
 async function open(width: number, path = '', waitUntil: 'load' | 'domcontentloaded' = 'load'): Promise<{ page: Page; context: BrowserContext; errors: string[] }> {
   const context = await browser.newContext({ viewport: { width, height: width < 600 ? 720 : 900 } });
