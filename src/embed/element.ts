@@ -68,6 +68,8 @@ export class TgFigure extends HTMLElement {
   private panelAt = -Infinity;
   private panelTimer = 0;
   private mounted: MountedScene | null = null;
+  /** True while a theme change rebuilds the scene (its still is not fetched for that moment). */
+  private remounting = false;
   private loading: Promise<void> | null = null;
   private near = false;
   private visible = false;
@@ -239,11 +241,21 @@ export class TgFigure extends HTMLElement {
    */
   private addOwnStill(schema: Schema): void {
     if (this.querySelector(':scope > img.tg-still')) return;
-    const here = import.meta.url;
-    const src = import.meta.env.DEV ? `/stills/${schema.name}.png` : new URL(`../stills/${schema.name}.png`, here).href;
-    const img = h('img', { class: 'own-still', src, alt: `${schema.title} (a still picture of the figure)`, decoding: 'async' });
+    // No src yet: applyTheme (a microtask after connecting) gives it the still of the figure's theme.
+    const img = h('img', { class: 'own-still', alt: `${schema.title} (a still picture of the figure)`, decoding: 'async' });
     img.addEventListener('error', () => img.remove(), { once: true });
     this.stage.querySelector('.still')!.append(img);
+  }
+
+  /** The element's own still (pages without an `<img class="tg-still">`): NAME.png, or NAME-dark.png in the dark theme. */
+  private showOwnStill(theme: ThemeName): void {
+    const img = this.stage.querySelector<HTMLImageElement>('.own-still');
+    if (!img || !this.schema) return;
+    const file = `${this.schema.name}${theme === 'dark' ? '-dark' : ''}.png`;
+    // Not `new URL(template, import.meta.url)` written out: Vite would turn that into an asset glob over src/stills.
+    const here = import.meta.url;
+    const src = import.meta.env.DEV ? `/stills/${file}` : new URL(`../stills/${file}`, here).href;
+    if (img.getAttribute('src') !== src) img.setAttribute('src', src);
   }
 
   /** The one path every change takes: validate, derive, update the panel and the scene, tell listeners. */
@@ -383,6 +395,7 @@ export class TgFigure extends HTMLElement {
   private setStatus(s: FigureStatus): void {
     this.statusValue = s;
     this.stage.classList.toggle('live', s === 'live');
+    if (s !== 'live' && !this.remounting) this.showOwnStill(this.themeName);
     if (s === 'live' || s === 'still' || s === 'error') this.readyResolve?.();
   }
 
@@ -515,11 +528,16 @@ export class TgFigure extends HTMLElement {
       else if (words.includes('light') && !words.includes('dark')) theme = 'light';
       else theme = darkQuery?.matches ? 'dark' : 'light';
     }
+    // A live figure's still is hidden: it gets the new theme's picture when it shows again (setStatus), not before.
+    if (!this.mounted) this.showOwnStill(theme);
     if (theme === this.themeName && this.wrap.dataset.theme === theme) return;
     this.themeName = theme;
     this.wrap.dataset.theme = theme;
     if (this.mounted) {
+      // Rebuilt in the new theme at once: the still is not fetched for the moment in between.
+      this.remounting = true;
       this.unmountScene();
+      this.remounting = false;
       void this.mountScene();
     }
   }

@@ -84,12 +84,13 @@ describe('figures, errata and step cards', () => {
     expect([...names].sort()).toEqual([...FIGURE_NAMES].sort());
   });
 
-  it('gives every figure a still picture with its caption as alt text, and a caption', () => {
+  it('gives every figure a still picture, light and dark, with its caption as alt text, and a caption', () => {
     for (const f of chapter.figures) {
       const at = chapter.html.indexOf(`<figure class="figure" id="fig-${f.name}">`);
       expect(at, f.name).toBeGreaterThanOrEqual(0);
       const html = chapter.html.slice(at, chapter.html.indexOf('</figure>', at));
       expect(html).toMatch(new RegExp(`<img class="tg-still" src="stills/${f.name}\\.png" alt="[^"]{12,}" width="800" height="600" loading="lazy" decoding="async">`));
+      expect(html).toMatch(new RegExp(`<img class="tg-still-dark" src="stills/${f.name}-dark\\.png" alt="[^"]{12,}" width="800" height="600" loading="lazy" decoding="async">`));
       expect(html).toContain('<figcaption>');
       expect(f.caption.length).toBeGreaterThan(12);
     }
