@@ -244,6 +244,11 @@ export class TgFigure extends HTMLElement {
     // No src yet: applyTheme (a microtask after connecting) gives it the still of the figure's theme.
     const img = h('img', { class: 'own-still', alt: `${schema.title} (a still picture of the figure)`, decoding: 'async' });
     img.addEventListener('error', () => img.remove(), { once: true });
+    // A theme change while a still is loading waits for it (changing src would abort the fetch): then the latest.
+    img.addEventListener('load', () => {
+      const want = img.dataset.want;
+      if (want && img.getAttribute('src') !== want) img.setAttribute('src', want);
+    });
     this.stage.querySelector('.still')!.append(img);
   }
 
@@ -255,7 +260,9 @@ export class TgFigure extends HTMLElement {
     // Not `new URL(template, import.meta.url)` written out: Vite would turn that into an asset glob over src/stills.
     const here = import.meta.url;
     const src = import.meta.env.DEV ? `/stills/${file}` : new URL(`../stills/${file}`, here).href;
-    if (img.getAttribute('src') !== src) img.setAttribute('src', src);
+    img.dataset.want = src;
+    if (img.getAttribute('src') === src || (img.hasAttribute('src') && !img.complete)) return; // in flight: on load
+    img.setAttribute('src', src);
   }
 
   /** The one path every change takes: validate, derive, update the panel and the scene, tell listeners. */

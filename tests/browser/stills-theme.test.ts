@@ -144,4 +144,42 @@ describe('the element’s own still follows the figure’s theme', () => {
       await w.close();
     }
   });
+
+  it('back to a theme whose still is cached while the other one loads: that fetch finishes (none aborted), then the last theme’s shows', async () => {
+    const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'light' });
+    try {
+      const page = await context.newPage();
+      // No WebGL: the figure stays on its still, so every theme change is the still's to follow.
+      await page.addInitScript(() => {
+        const get = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+          return /webgl/i.test(type) ? null : (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+        } as typeof get;
+      });
+      const stills: string[] = [];
+      const failed: string[] = [];
+      page.on('request', (r) => (/\/stills\//.test(r.url()) ? stills.push(r.url().replace(/^.*\/stills\//, '')) : undefined));
+      page.on('requestfailed', (r) => failed.push(`${r.url()} ${r.failure()?.errorText}`));
+      // Slow enough for the change below to land while the first still is on its way.
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Network.enable');
+      await cdp.send('Network.emulateNetworkConditions', { offline: false, latency: 600, downloadThroughput: 40_000, uploadThroughput: 40_000 });
+      await page.goto(`${url}embed.html#figure=frame`, { waitUntil: 'domcontentloaded' });
+      const own = () => page.evaluate(() => {
+        const img = document.querySelector('tg-figure')?.shadowRoot?.querySelector<HTMLImageElement>('.own-still');
+        return { src: img?.getAttribute('src')?.replace(/^.*\/stills\//, '') ?? null, loaded: !!img?.complete && img?.naturalWidth === 800 };
+      });
+      await expect.poll(async () => { const o = await own(); return `${o.src} ${o.loaded}`; }, { timeout: 30_000 }).toBe('frame.png true');
+      await page.emulateMedia({ colorScheme: 'dark' });
+      await expect.poll(async () => (await own()).src, { timeout: 30_000, interval: 20 }).toBe('frame-dark.png');
+      expect((await own()).loaded).toBe(false);
+      await page.emulateMedia({ colorScheme: 'light' }); // frame.png is in the memory cache: changing src now would abort the dark one
+      await page.waitForTimeout(100);
+      await expect.poll(async () => { const o = await own(); return `${o.src} ${o.loaded}`; }, { timeout: 30_000 }).toBe('frame.png true');
+      expect(failed).toEqual([]);
+      expect(stills).toEqual(['frame.png', 'frame-dark.png']);
+    } finally {
+      await context.close();
+    }
+  });
 });
