@@ -33,13 +33,11 @@ export class MatrixView {
   constructor(opts: MatrixViewOptions) {
     this.opts = opts;
     this.digits = opts.digits ?? 2;
-    const table = h('table', { class: 'matrix', 'aria-label': opts.label });
-    if (opts.cellWidth) table.style.setProperty('--cell-w', `${opts.cellWidth}em`);
+    const table = h('table', { 'aria-label': opts.label });
     const body = h('tbody');
     for (let r = 0; r < opts.rows; r++) {
       const tr = h('tr');
       for (let c = 0; c < opts.cols; c++) {
-        // Each number sits in a fixed-size, strictly contained box: writing it re-lays out that box only.
         const text = document.createTextNode('');
         const td = h('td', { 'data-r': r, 'data-c': c }, h('span', { class: 'num' }, text));
         this.textNodes.push(text);
@@ -54,9 +52,14 @@ export class MatrixView {
       body.append(tr);
     }
     table.append(body);
-    const bracket = h('span', { class: 'bracket' }, table);
-    bracket.style.setProperty('--rows', String(opts.rows));
-    bracket.style.setProperty('--cols', String(opts.cols));
+    // The whole grid is one box of a size fixed by CSS (--rows × --cols cells) and strictly contained: writing its
+    // numbers re-lays out that box only. One such box per matrix, not one per cell: what the browser spends on each
+    // contained box it re-lays out grows with the page (about 0.35 ms each on the chapter page; 48 cells: 11–19 ms).
+    const grid = h('span', { class: 'matrix' }, table);
+    grid.style.setProperty('--rows', String(opts.rows));
+    grid.style.setProperty('--cols', String(opts.cols));
+    if (opts.cellWidth) grid.style.setProperty('--cell-w', `${opts.cellWidth}em`);
+    const bracket = h('span', { class: 'bracket' }, grid);
     const stack = h('span', { class: 'matrix-stack' }, bracket);
     if (opts.colKeys?.some((k) => k)) {
       const heads = h('span', { class: 'matrix-heads', 'aria-hidden': 'true' });

@@ -75,10 +75,11 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .bracket::before, .bracket::after { content: ""; position: absolute; top: 0; bottom: 0; width: 5px; border: 1.5px solid var(--fg); }
 .bracket::before { left: 0; border-right: 0; }
 .bracket::after { right: 0; border-left: 0; }
-.matrix { border-collapse: collapse; table-layout: fixed; font-size: 0.82em; line-height: 1.3; }
+.matrix { display: block; font-size: 0.82em; line-height: 1.3; width: calc(var(--cols) * var(--cell-w, 3.3em)); height: calc(var(--rows) * 1.3em);
+  contain: strict; }
+.matrix > table { border-collapse: collapse; table-layout: fixed; }
 .matrix td { padding: 0; border-radius: 2px; }
-.matrix .num { display: block; width: var(--cell-w, 3.3em); height: 1.3em; padding: 0 0.25em; text-align: end; white-space: nowrap;
-  contain: strict; overflow: hidden; }
+.matrix .num { display: block; width: var(--cell-w, 3.3em); height: 1.3em; padding: 0 0.25em; text-align: end; white-space: nowrap; overflow: hidden; }
 .fixed { display: inline-block; height: 1.35em; line-height: 1.35; white-space: nowrap; contain: strict; overflow: hidden; vertical-align: bottom; }
 .matrix td.lit, .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 40%, transparent); }
 .fig[data-theme="dark"] .matrix td.lit, .fig[data-theme="dark"] .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 20%, transparent); } /* AA for text on it */

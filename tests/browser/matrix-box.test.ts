@@ -1,0 +1,86 @@
+// Every live matrix is ONE strictly contained box whose CSS size (--rows × --cols cells) is exactly its grid's, so
+// writing its numbers re-lays out that box only, and nothing is clipped or left over. The cells themselves are not
+// contained: on the chapter page each contained box that is re-laid out costs about 0.35 ms, so 48 contained cells
+// made a panel update of the flagship figure cost 15–19 ms of layout; four contained grids cost 2–4 (measured
+// 2026-12-18, forced layout after writing every cell). The second test holds the chapter to that.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
+import { gotoPage, launchChromium } from './harness.ts';
+
+let browser: Browser;
+let url: string;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+  url = inject('siteUrl');
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+interface Grid { w: number; h: number; tw: number; th: number; contain: string; cells: string[] }
+
+describe('live matrices: one contained box each, the size of its grid', () => {
+  for (const width of [1440, 360]) {
+    it(`every matrix of every figure at ${width} px`, async () => {
+      const context = await browser.newContext({ viewport: { width, height: 900 } });
+      try {
+        const page = await context.newPage();
+        let matrices = 0;
+        for (const name of FIGURE_NAMES) {
+          await gotoPage(page, `${url}embed.html#figure=${name}`);
+          await page.waitForFunction(() => ['live', 'still'].includes((document.querySelector('tg-figure') as unknown as { status: string })?.status), null, { timeout: 60_000 });
+          const grids: Grid[] = await page.evaluate(() =>
+            [...document.querySelector('tg-figure')!.shadowRoot!.querySelectorAll<HTMLElement>('.matrix')].map((g) => {
+              const r = g.getBoundingClientRect(), t = g.querySelector('table')!.getBoundingClientRect();
+              return { w: r.width, h: r.height, tw: t.width, th: t.height, contain: getComputedStyle(g).contain,
+                cells: [...new Set([...g.querySelectorAll('.num')].map((n) => getComputedStyle(n).contain))] };
+            }));
+          for (const g of grids) {
+            expect(g.contain, name).toBe('strict');
+            expect(g.cells, name).toEqual(['none']);
+            expect(Math.abs(g.w - g.tw), `${name}: grid ${g.w} wide, its table ${g.tw}`).toBeLessThanOrEqual(0.5);
+            expect(Math.abs(g.h - g.th), `${name}: grid ${g.h} high, its table ${g.th}`).toBeLessThanOrEqual(0.5);
+          }
+          matrices += grids.length;
+        }
+        expect(matrices).toBeGreaterThan(20);
+      } finally {
+        await context.close();
+      }
+    }, 240_000);
+  }
+
+  it('on the chapter page, writing every number of the flagship figure lays out in a few ms, as on the embed page', async () => {
+    const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+    try {
+      const page = await context.newPage();
+      const cost = async (path: string, fig: string) => {
+        await gotoPage(page, `${url}${path}`);
+        await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), fig);
+        await page.waitForFunction((s) => (document.querySelector(s) as unknown as { status: string })?.status === 'live', fig, { timeout: 60_000 });
+        return page.evaluate(async (s) => {
+          const nums = [...document.querySelector(s)!.shadowRoot!.querySelectorAll('.matrix .num')].map((n) => n.firstChild as Text);
+          const times: number[] = [];
+          for (let k = 0; k < 21; k++) {
+            for (const t of nums) t.data = (Math.sin(k + nums.indexOf(t))).toFixed(2);
+            const t0 = performance.now();
+            void document.body.offsetHeight;
+            times.push(performance.now() - t0);
+            await new Promise((r) => requestAnimationFrame(r));
+          }
+          return { cells: nums.length, median: times.sort((a, b) => a - b)[10]! };
+        }, fig);
+      };
+      const embed = await cost('embed.html#figure=arbitrary-axis', 'tg-figure');
+      const chapter = await cost('', '#fig-arbitrary-axis tg-figure');
+      console.log(`[matrix-box] writing ${chapter.cells} numbers, forced layout: chapter ${chapter.median.toFixed(2)} ms, embed page ${embed.median.toFixed(2)} ms`);
+      expect(chapter.cells).toBe(embed.cells);
+      // 48 contained cells made it 15–19 ms on the chapter against 2–4 on the embed page.
+      expect(chapter.median).toBeLessThanOrEqual(Math.max(3 * embed.median, 6));
+    } finally {
+      await context.close();
+    }
+  }, 240_000);
+});
