@@ -93,7 +93,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
   });
 
-  it('the paint-layer rules (KaTeX boxes static, struts unclipped, section blocks relative) move nothing: every element has the same box without them', async () => {
+  it('the paint-layer rules (KaTeX boxes static, struts unclipped, the MathML copies in the flow, section blocks relative) move nothing: every element has the same box without them', async () => {
     const { page, context } = await open(width);
     const result = await page.evaluate(async () => {
       await document.fonts.ready;
@@ -102,19 +102,34 @@ describe.each(WIDTHS)('at %i px', (width) => {
       const ours = boxes();
       const layers = () =>
         [...document.querySelectorAll('.katex .katex-base, .katex .vlist')].filter((el) => getComputedStyle(el).position !== 'static').length +
-        [...document.querySelectorAll('.katex .vlist > span > .pstrut')].filter((el) => getComputedStyle(el).overflow !== 'visible').length;
+        [...document.querySelectorAll('.katex .vlist > span > .pstrut')].filter((el) => getComputedStyle(el).overflow !== 'visible').length +
+        [...document.querySelectorAll(':not(.katex-display) > .katex, :not(.katex-display) > .katex > .katex-mathml')].filter((el) => getComputedStyle(el).position !== 'static').length;
       const positionedOurs = layers();
       const blocks = () => [...document.querySelectorAll('.chapter section > :not(.equation)')].filter((el) => getComputedStyle(el).position === 'relative').length;
       const blocksOurs = blocks();
       const original = document.createElement('style'); // KaTeX's own rules, and the blocks' static position back
       original.textContent = '.katex .katex-base, .katex .vlist { position: relative !important; } .katex .vlist > span > .pstrut { overflow: hidden !important; } ' +
-        ':where(.chapter section > :not(.equation)) { position: static; }';
+        ':where(.chapter section > :not(.equation)) { position: static; } .katex { position: relative !important; } ' +
+        '.katex .katex-mathml { position: absolute !important; display: inline !important; margin: 0 !important; clip-path: inset(50%) !important; color: inherit !important; }';
       document.head.append(original);
       const theirs = boxes();
       const positionedTheirs = layers();
       const blocksTheirs = blocks();
       original.remove();
-      const moved = all.flatMap((el, i) => (ours[i]!.some((v, k) => Math.abs(v - theirs[i]![k]!) > 1e-3) ? [`${el.tagName.toLowerCase()}.${el.className}`] : []));
+      // The hidden MathML copies themselves are 1 px boxes either way (in the flow here, out of it in KaTeX's rules).
+      const hidden = (el: Element) => el.closest('.katex-mathml') !== null;
+      // A line that now ends after an inline formula's 1 px copy keeps its trailing space inside the inline element
+      // that holds both: that element's box is wider by the space, at the same place and height, and nothing inside
+      // it moves (checked: every element inside it is compared too). Any other change counts.
+      const index = new Map(all.map((el, i) => [el, i]));
+      const same = (i: number) => ours[i]!.every((v, k) => Math.abs(v - theirs[i]![k]!) <= 1e-3);
+      const onlyTrailingSpace = (el: Element, i: number) => {
+        const [x, y, w, h] = ours[i]!, [x2, y2, w2, h2] = theirs[i]!;
+        const em = parseFloat(getComputedStyle(el).fontSize);
+        return getComputedStyle(el).display === 'inline' && Math.abs(x - x2) <= 1e-3 && Math.abs(y - y2) <= 1e-3 && Math.abs(h - h2) <= 1e-3 &&
+          Math.abs(w - w2) <= 0.5 * em && [...el.querySelectorAll('*')].every((d) => hidden(d) || same(index.get(d)!));
+      };
+      const moved = all.flatMap((el, i) => (!hidden(el) && !same(i) && !onlyTrailingSpace(el, i) ? [`${el.tagName.toLowerCase()}.${el.className} “${(el.textContent ?? '').slice(0, 40)}”`] : []));
       return { elements: all.length, moved: moved.slice(0, 5), movedCount: moved.length, positionedOurs, positionedTheirs, blocksOurs, blocksTheirs };
     });
     await context.close();
@@ -124,6 +139,23 @@ describe.each(WIDTHS)('at %i px', (width) => {
     expect(result.positionedOurs, 'our rule applies').toBe(0);
     expect(result.positionedTheirs, 'KaTeX positions or clips them itself').toBeGreaterThan(3_000);
     expect(result.moved, `${result.movedCount} elements moved`).toEqual([]);
+  });
+
+  it('every formula’s MathML copy is in the accessibility tree, and shows nothing', async () => {
+    const { page, context } = await open(width);
+    const cdp = await context.newCDPSession(page);
+    const { nodes } = (await cdp.send('Accessibility.getFullAXTree')) as { nodes: Array<{ ignored: boolean; role?: { value: string } }> };
+    const mathInTree = nodes.filter((n) => !n.ignored && n.role?.value === 'MathMLMath').length;
+    const copies = await page.evaluate(() => [...document.querySelectorAll('.katex .katex-mathml')].map((m) => {
+      const r = m.getBoundingClientRect();
+      const s = getComputedStyle(m);
+      return { math: m.querySelectorAll(':scope > math').length, w: r.width, h: r.height, hidden: s.color === 'rgba(0, 0, 0, 0)' || s.clipPath !== 'none' };
+    }));
+    await context.close();
+    expect(copies.length).toBeGreaterThan(900);
+    expect(copies.filter((c) => c.math !== 1)).toEqual([]);
+    expect(mathInTree, 'MathML trees in the accessibility tree').toBe(copies.length);
+    expect(copies.filter((c) => c.w > 1 || c.h > 1 || !c.hidden)).toEqual([]);
   });
 
   it('the blocks made stacking contexts for paint (isolation) are the section blocks without a figure and the formulas, never a figure’s ancestor or an equation box', async () => {

@@ -54,7 +54,8 @@ describe('the chapter with JavaScript disabled', () => {
     const fonts = await page.evaluate(() => ({
       main: document.fonts.check('20px KaTeX_Main'),
       math: document.fonts.check('italic 20px KaTeX_Math'),
-      mathmlHidden: getComputedStyle(document.querySelector('.katex-mathml')!).position === 'absolute',
+      // KaTeX's rules and ours hide every MathML copy in a box of 1 px (inline: ours; display: KaTeX's).
+      mathmlHidden: [...document.querySelectorAll('.katex-mathml')].every((m) => { const r = m.getBoundingClientRect(); return r.width <= 1 && r.height <= 1; }),
       sheets: [...document.styleSheets].map((s) => s.href ?? 'inline'),
     }));
     expect(fonts.main && fonts.math && fonts.mathmlHidden).toBe(true);
