@@ -60,6 +60,28 @@ export function slider(o: SliderOptions): Slider {
   return { el, input, set };
 }
 
+/** A slider for an angle kept in radians, shown and stepped in whole degrees from −180° to 180°. */
+export interface DegreeSlider {
+  el: HTMLElement;
+  input: HTMLInputElement;
+  /** Shows `rad` (rounded to a whole degree); writes nothing when that degree is already shown. */
+  set(rad: number): void;
+}
+
+export function degreeSlider(label: Node | string, rad: number, onInput: (rad: number) => void): DegreeSlider {
+  const toDeg = (r: number) => Math.round((r * 180) / Math.PI);
+  const s = slider({
+    label: typeof label === 'string' ? h('span', { class: 'm' }, label) : label,
+    min: -180,
+    max: 180,
+    step: 1,
+    value: toDeg(rad),
+    format: (x) => `${fmt(x, 0)}°`,
+    onInput: (x) => onInput((x * Math.PI) / 180),
+  });
+  return { el: s.el, input: s.input, set: (r) => s.set(toDeg(r)) };
+}
+
 export interface Toggle {
   el: HTMLButtonElement;
   set(on: boolean): void;
@@ -138,6 +160,19 @@ export function liveText(cls = '', width?: string): { el: HTMLElement; set(text:
       text.nodeValue = t;
     },
   };
+}
+
+/** A check: its parts with one space between each (.check is inline text, not a flex row). */
+export function check(...parts: Child[]): HTMLElement {
+  const el = h('span', { class: 'check' });
+  let first = true;
+  for (const p of parts) {
+    if (p === null || p === undefined || p === false) continue;
+    if (!first) el.append(' ');
+    el.append(p);
+    first = false;
+  }
+  return el;
 }
 
 /** A live ✓ / ✗ mark (class `yes` or `no`); `null` blanks it. Writes the DOM only when the verdict changes. */

@@ -5,9 +5,10 @@
 // special case). And the pages reflow: at 320 px and at 200 % zoom (a 640 px CSS viewport at device scale 2, i.e. a
 // 1280 px window zoomed to 200 %) there is no sideways scroll and every control can be reached, seen and hit.
 import { resolve } from 'node:path';
-import type { Browser, BrowserContextOptions, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium, openPage, type WatchedPage } from './harness.ts';
+import type { BrowserContextOptions, Page } from 'playwright-core';
+import { beforeAll, describe, expect, inject, it } from 'vitest';
+import { openPage, type WatchedPage } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
 const AXE_PATH = resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js');
 const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
@@ -21,20 +22,16 @@ interface Fig extends HTMLElement {
   setState(p: unknown): boolean;
 }
 
-let browser: Browser;
+const browser = useBrowser();
 let site: string;
 
-beforeAll(async () => {
-  browser = await launchChromium();
+beforeAll(() => {
   site = inject('siteUrl');
-});
-afterAll(async () => {
-  await browser?.close();
 });
 
 /** The pages send a CSP that forbids injected scripts; the test context bypasses it to load axe (only here). */
 async function open(url: string, options: BrowserContextOptions = {}): Promise<WatchedPage> {
-  return openPage(browser, url, { bypassCSP: true, ...options });
+  return openPage(browser(), url, { bypassCSP: true, ...options });
 }
 
 /** Runs axe on the whole document (open shadow roots included) and returns its violations. */

@@ -1,27 +1,24 @@
 // The built chapter page in Chromium: no sideways scroll at 320 and 1440 px, contents, theme toggle (remembered, set
 // before first paint), step cards and try-links, CLS 0.00 over a full scroll, accessibility, budgets, and screenshots.
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { mkdirSync, readFileSync, readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import type { Browser, BrowserContext, Page } from 'playwright-core';
-import { gotoPage, launchChromium, scrollThrough } from './harness.ts';
+import type { BrowserContext, Page } from 'playwright-core';
+import { gotoPage, scrollThrough } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
 const DIST = inject('distDir'); // what global-setup built
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 const AXE = readFileSync(resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js'), 'utf8');
 const WIDTHS = [320, 1440] as const;
 
-let browser: Browser;
+const browser = useBrowser();
 let url: string;
 
-beforeAll(async () => {
+beforeAll(() => {
   mkdirSync(SHOTS, { recursive: true });
-  browser = await launchChromium();
   url = inject('siteUrl');
-});
-afterAll(async () => {
-  await browser?.close();
 });
 
 /** Records layout shifts and CSP violations from the very start of the page. */
@@ -46,7 +43,7 @@ const RECORDER = () => {
 };
 
 async function open(width: number, options: { colorScheme?: 'light' | 'dark'; context?: BrowserContext } = {}): Promise<{ page: Page; context: BrowserContext; errors: string[] }> {
-  const context = options.context ?? (await browser.newContext({ viewport: { width, height: width < 600 ? 720 : 900 }, colorScheme: options.colorScheme ?? 'light' }));
+  const context = options.context ?? (await browser().newContext({ viewport: { width, height: width < 600 ? 720 : 900 }, colorScheme: options.colorScheme ?? 'light' }));
   const page = await context.newPage();
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
@@ -219,7 +216,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
   });
 
   it('keeps cumulative layout shift at 0.00 over a full scroll (the page shell alone, figures left as stills)', async () => {
-    const context = await browser.newContext({ viewport: { width, height: width < 600 ? 720 : 900 } });
+    const context = await browser().newContext({ viewport: { width, height: width < 600 ? 720 : 900 } });
     // Leave <tg-figure> undefined: what remains is this page's own layout, which must not shift at all.
     await context.addInitScript(() => {
       const define = customElements.define.bind(customElements);
@@ -251,7 +248,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
   });
 
   it('passes axe (WCAG 2 A/AA and best practice; contrast in both themes)', async () => {
-    const context = await browser.newContext({ viewport: { width, height: 900 }, bypassCSP: true });
+    const context = await browser().newContext({ viewport: { width, height: 900 }, bypassCSP: true });
     const { page } = await open(width, { context });
     // KaTeX's visual boxes are aria-hidden, in the text colour, and most of the DOM: emptied so axe takes seconds.
     await page.evaluate(() => document.querySelectorAll('.katex-html').forEach((n) => n.replaceChildren()));

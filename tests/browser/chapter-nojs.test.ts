@@ -1,17 +1,16 @@
 // The built chapter with JavaScript off: every equation typeset (KaTeX ran at build time), the text, figures' stills.
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import { launchChromium } from './harness.ts';
+import { beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { useBrowser } from './use-browser.ts';
 
 const EQUATIONS = Array.from({ length: 64 }, (_, i) => `6.${i + 1}`);
 
-let browser: Browser;
+const browser = useBrowser();
 let page: Page;
 const problems: string[] = [];
 
 beforeAll(async () => {
-  browser = await launchChromium();
-  const context = await browser.newContext({ javaScriptEnabled: false, viewport: { width: 1280, height: 900 } });
+  const context = await browser().newContext({ javaScriptEnabled: false, viewport: { width: 1280, height: 900 } });
   page = await context.newPage();
   // Stills are generated later (a missing one is allowed); with scripts off Chromium drops the module preloads.
   page.on('response', (r) => {
@@ -21,10 +20,6 @@ beforeAll(async () => {
     if (!/\/stills\/|\.js$/.test(r.url())) problems.push(`request failed: ${r.url()}`);
   });
   await page.goto(inject('siteUrl'), { waitUntil: 'load' });
-});
-
-afterAll(async () => {
-  await browser?.close();
 });
 
 describe('the chapter with JavaScript disabled', () => {

@@ -1,19 +1,16 @@
 // The chapter's first layout in slices (src/app/reveal-boot.js): the blocks come in a few at a time after
 // DOMContentLoaded, no slice is a long task, nothing shifts, and whatever the reader asks for before the end (a
 // fragment, a contents link, End, print, a reload's restored position) is laid out at once.
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { Browser, BrowserContext, Page } from 'playwright-core';
-import { chapterLaidOut, launchChromium, timeLimit } from './harness.ts';
+import { beforeAll, describe, expect, inject, it } from 'vitest';
+import type { BrowserContext, Page } from 'playwright-core';
+import { chapterLaidOut, timeLimit } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
-let browser: Browser;
+const browser = useBrowser();
 let url: string;
 
-beforeAll(async () => {
-  browser = await launchChromium();
+beforeAll(() => {
   url = inject('siteUrl');
-});
-afterAll(async () => {
-  await browser?.close();
 });
 
 type Rec = { atDcl: number | null; laterAtDcl: boolean; frames: number[]; heights: number[]; shifts: number; events: number; scripts: Array<{ url: string; ms: number }> };
@@ -45,7 +42,7 @@ const RECORDER = () => {
 };
 
 async function open(width: number, path = '', waitUntil: 'load' | 'domcontentloaded' = 'load'): Promise<{ page: Page; context: BrowserContext; errors: string[] }> {
-  const context = await browser.newContext({ viewport: { width, height: width < 600 ? 720 : 900 } });
+  const context = await browser().newContext({ viewport: { width, height: width < 600 ? 720 : 900 } });
   const page = await context.newPage();
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));

@@ -8,7 +8,8 @@ import type { Browser, BrowserContext, BrowserContextOptions, Frame, Page } from
 import { afterAll, beforeAll, describe, expect, inject, it, vi } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
-import { COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, timeLimit } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, gotoPage, timeLimit } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 // Waits for the page are generous (the machine may be busy with other work); what is timed is timed explicitly.
@@ -161,21 +162,17 @@ async function stageShot(page: Page, frame: Page | Frame, selector: string): Pro
 const messages = (page: Page) => page.evaluate(() => (window as unknown as { __host: { messages: HostMessage[] } }).__host.messages);
 const frameOf = async (page: Page) => (await (await page.waitForSelector('iframe.tg')).contentFrame())!;
 
-let browser: Browser;
+const browser = useBrowser();
 let siteUrl: string;
 let hostUrl: string;
 let siteOrigin: string;
 
-beforeAll(async () => {
+beforeAll(() => {
   mkdirSync(SHOTS, { recursive: true });
-  browser = await launchChromium();
   siteUrl = inject('siteUrl');
   hostUrl = inject('hostUrl');
   siteOrigin = new URL(siteUrl).origin;
   expect(new URL(hostUrl).origin).not.toBe(siteOrigin);
-});
-afterAll(async () => {
-  await browser?.close();
 });
 
 describe('a course page on another origin: two figures by script tag, one by iframe', () => {
@@ -183,7 +180,7 @@ describe('a course page on another origin: two figures by script tag, one by ifr
   let page: Page;
 
   beforeAll(async () => {
-    w = await watch(browser, { corsFor: siteOrigin });
+    w = await watch(browser(), { corsFor: siteOrigin });
     page = w.page;
     await page.goto(`${hostUrl}host.html?site=${encodeURIComponent(siteUrl)}`, { waitUntil: 'load' });
   });
@@ -196,13 +193,13 @@ describe('a course page on another origin: two figures by script tag, one by ifr
       await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
       expect(await settled(page, sel), sel).toBe('live');
       await page.evaluate((s) => (document.querySelector(s) as Fig).ready, sel);
-      const ink = await inkShare(browser, await stageShot(page, page, sel));
+      const ink = await inkShare(browser(), await stageShot(page, page, sel));
       expect(ink, `${sel}: share of drawn pixels`).toBeGreaterThan(0.03);
     }
     const frame = await frameOf(page);
     await page.evaluate(() => document.querySelector('iframe.tg')!.scrollIntoView({ block: 'start' }));
     expect(await settled(frame, 'tg-figure')).toBe('live');
-    expect(await inkShare(browser, await stageShot(page, frame, 'tg-figure'))).toBeGreaterThan(0.03);
+    expect(await inkShare(browser(), await stageShot(page, frame, 'tg-figure'))).toBeGreaterThan(0.03);
     // The attributes and the hash set the state.
     const a = await page.evaluate(() => (document.querySelector('#script-a') as Fig).state);
     expect(a.axis).toEqual([1, 1, 0]);
@@ -399,7 +396,7 @@ describe('a course page on another origin: two figures by script tag, one by ifr
 
 describe('a careless host stylesheet does not reach inside the figures', () => {
   it('"* { color: red !important; font-size: 40px … }" and friends change nothing inside; the figure still draws', async () => {
-    const w = await watch(browser, { corsFor: siteOrigin });
+    const w = await watch(browser(), { corsFor: siteOrigin });
     try {
       const { page } = w;
       await page.goto(`${hostUrl}host.html?hostile=1&noframe=1&site=${encodeURIComponent(siteUrl)}`, { waitUntil: 'load' });
@@ -431,7 +428,7 @@ describe('a careless host stylesheet does not reach inside the figures', () => {
         expect(looks.buttonBg).not.toBe('rgb(255, 255, 0)');
         expect(looks.buttonTransform).toBe('none');
         expect(looks.buttonWidth).toBeLessThan(300);
-        expect(await inkShare(browser, await stageShot(page, page, sel)), sel).toBeGreaterThan(0.03);
+        expect(await inkShare(browser(), await stageShot(page, page, sel)), sel).toBeGreaterThan(0.03);
       }
       // And nothing of the figure's styles reaches out: the host's own text keeps the host's look.
       expect(await page.evaluate(() => getComputedStyle(document.querySelector('body > p')!).fontSize)).toBe('40px');
@@ -466,7 +463,7 @@ describe('hostile hash values on the iframe page', () => {
   ];
 
   it('each gives a visible message and the default state, with no uncaught error, no dialog, no script run', async () => {
-    const w = await watch(browser, { viewport: { width: 760, height: 1000 } });
+    const w = await watch(browser(), { viewport: { width: 760, height: 1000 } });
     try {
       const { page } = w;
       for (const [label, hash] of cases) {
@@ -507,7 +504,7 @@ describe('hostile hash values on the iframe page', () => {
   }, 300_000);
 
   it('a message from a refused field stays visible even when a later field in the hash is good', async () => {
-    const w = await watch(browser, { viewport: { width: 760, height: 1000 } });
+    const w = await watch(browser(), { viewport: { width: 760, height: 1000 } });
     try {
       await w.page.goto(`${siteUrl}embed.html#figure=arbitrary-axis&axis=0,0,0&angle=30`, { waitUntil: 'load' });
       await settled(w.page, 'tg-figure');
@@ -530,7 +527,7 @@ describe('hostile hash values on the iframe page', () => {
 describe('an iframe figure answers a drag quickly', () => {
   /** One cold load: a fresh context and host page with only the iframe; ms from setting its src to the tg:state of a drag. */
   async function once(): Promise<{ ms: number; live: number; problems: string[] }> {
-    const w = await watch(browser, { corsFor: siteOrigin });
+    const w = await watch(browser(), { corsFor: siteOrigin });
     try {
       const { page } = w;
       await page.goto(`${hostUrl}host.html?noframe=1&noscript=1&site=${encodeURIComponent(siteUrl)}`, { waitUntil: 'load' });
@@ -593,7 +590,7 @@ describe('the chapter and the embed page under the CSP, loading nothing from ano
     ['embed page', 'embed.html#figure=arbitrary-axis&axis=1,1,0&angle=30'],
   ] as const) {
     it(`${label}: CSP header sent, no violation, no console problem, every request same-origin`, async () => {
-      const w = await watch(browser);
+      const w = await watch(browser());
       try {
         const response = await gotoPage(w.page, `${siteUrl}${path}`);
         expect(response!.headers()['content-security-policy']).toMatch(/default-src 'self'/);
@@ -621,7 +618,7 @@ describe('the site served under a sub-path (/course/book/)', () => {
       ['chapter (index.html)', `${sub}index.html#figure=frame&axis=0,1,0`, 'tg-figure[name="frame"]'],
       ['embed page', `${sub}embed.html#figure=frame`, 'tg-figure'],
     ] as const) {
-      const w = await watch(browser);
+      const w = await watch(browser());
       try {
         await gotoPage(w.page, url);
         // A #figure= link scrolls to its figure by itself (smoothly; another scroll now would fight it).
@@ -637,7 +634,7 @@ describe('the site served under a sub-path (/course/book/)', () => {
       }
     }
     // A course page on another origin, with the script from the sub-path.
-    const w = await watch(browser, { corsFor: new URL(sub).origin });
+    const w = await watch(browser(), { corsFor: new URL(sub).origin });
     try {
       await w.page.goto(`${hostUrl}host.html?noframe=1&site=${encodeURIComponent(sub)}`, { waitUntil: 'load' });
       expect(await settled(w.page, '#script-a')).toBe('live');
@@ -679,7 +676,7 @@ describe('the Share dialog on the chapter page', () => {
   const button = `figure:has(> ${sel}) figcaption button.share-open`;
 
   beforeAll(async () => {
-    w = await watch(browser, { viewport: { width: 1440, height: 900 }, permissions: ['clipboard-read', 'clipboard-write'] });
+    w = await watch(browser(), { viewport: { width: 1440, height: 900 }, permissions: ['clipboard-read', 'clipboard-write'] });
     page = w.page;
     await gotoPage(page, siteUrl);
   });
@@ -812,7 +809,7 @@ describe('the Share dialog on the chapter page', () => {
 
   it('the link opens the chapter at that figure, with that state', async () => {
     const link = await page.evaluate(() => (document.getElementById('share-link') as HTMLInputElement).value);
-    const v = await watch(browser, { viewport: { width: 1440, height: 900 } });
+    const v = await watch(browser(), { viewport: { width: 1440, height: 900 } });
     try {
       await gotoPage(v.page, link);
       await expect.poll(() => v.page.evaluate((s) => (document.querySelector(s) as Fig).state?.axis, sel)).toEqual([1, 1, 0]);
@@ -837,7 +834,7 @@ describe('the Share dialog on the chapter page', () => {
       (document.getElementById('share-iframe') as HTMLTextAreaElement).value,
       (document.getElementById('share-script') as HTMLTextAreaElement).value,
     ]);
-    const v = await watch(browser, { corsFor: siteOrigin });
+    const v = await watch(browser(), { corsFor: siteOrigin });
     try {
       await v.page.goto(`${hostUrl}paste.html`, { waitUntil: 'load' });
       // What a CMS does with pasted HTML: parse it and put it in the page (scripts in a contextual fragment run).
@@ -862,7 +859,7 @@ describe('the Share dialog on the chapter page', () => {
   for (const colorScheme of ['light', 'dark'] as const) {
     for (const width of [1440, 320]) {
       it(`screenshot of the dialog at ${width} px, ${colorScheme} (for people to look at); it fits the screen`, async () => {
-        const v = await watch(browser, { viewport: { width, height: width < 600 ? 720 : 900 }, colorScheme });
+        const v = await watch(browser(), { viewport: { width, height: width < 600 ? 720 : 900 }, colorScheme });
         try {
           await gotoPage(v.page, siteUrl);
           await v.page.evaluate((s) => (document.querySelector(s) as Fig).setState({ axis: '1 1 0', angle: '30deg' }), sel);

@@ -4,12 +4,11 @@
 // real scenes (then rebuild); without it the test checks that every figure has one of the right size.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
 import { PALETTES } from '../../src/embed/palette.ts';
-import { launchChromium } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
 const STILLS = resolve(import.meta.dirname, '../../public/stills');
 const THEMES = ['light', 'dark'] as const;
@@ -24,19 +23,13 @@ function pngSize(file: string): { width: number; height: number } {
 }
 
 describe.runIf(process.env.TG_WRITE_STILLS === '1')('writing the stills from the real scenes', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launchChromium();
-  });
-  afterAll(async () => {
-    await browser?.close();
-  });
+  const browser = useBrowser();
 
   it.each(THEMES)('writes one 800×600 still per figure, %s', async (theme) => {
     mkdirSync(STILLS, { recursive: true });
     const site = inject('siteUrl');
     // The stage is the figure's width minus its 1 px border, so an 802 px wide page gives an 800 px stage.
-    const context = await browser.newContext({ viewport: { width: W + 2, height: 1200 }, deviceScaleFactor: 1, colorScheme: theme });
+    const context = await browser().newContext({ viewport: { width: W + 2, height: 1200 }, deviceScaleFactor: 1, colorScheme: theme });
     const page = await context.newPage();
     const card = await context.newPage();
     for (const name of FIGURE_NAMES) {

@@ -7,6 +7,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { frameMatrix, isSpecialOrthogonal, orthonormalFrame, type Vec3 } from '../../src/math/index.ts';
 import { COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, openPage, readWebglStart, scrollThrough, timeLimit, type WatchedPage } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
 
@@ -44,20 +45,18 @@ async function cells(page: Page, selector: string, label: string): Promise<numbe
 }
 
 describe('figures on the chapter page', () => {
-  let browser: Browser;
+  const browser = useBrowser();
   let watched: WatchedPage;
   let page: Page;
 
   beforeAll(async () => {
     mkdirSync(SHOTS, { recursive: true });
-    browser = await launchChromium();
-    watched = await openPageWithInit(browser, inject('siteUrl'));
+    watched = await openPageWithInit(browser(), inject('siteUrl'));
     page = watched.page;
   });
 
   afterAll(async () => {
     await watched?.close();
-    await browser?.close();
   });
 
   it('has all thirteen figures', async () => {
@@ -203,19 +202,15 @@ async function openPageWithInit(browser: Browser, url: string): Promise<WatchedP
 }
 
 describe('each figure on the embed page, light and dark (screenshots for people to look at)', () => {
-  let browser: Browser;
-  beforeAll(async () => {
+  const browser = useBrowser();
+  beforeAll(() => {
     mkdirSync(SHOTS, { recursive: true });
-    browser = await launchChromium();
-  });
-  afterAll(async () => {
-    await browser?.close();
   });
 
   for (const theme of ['light', 'dark'] as const) {
     it(`${theme}: every figure mounts with no console problem; screenshots written`, async () => {
       for (const width of [760, 360]) {
-        const w = await openPage(browser, 'about:blank', { viewport: { width, height: 1100 }, colorScheme: theme });
+        const w = await openPage(browser(), 'about:blank', { viewport: { width, height: 1100 }, colorScheme: theme });
         for (const name of FIGURE_NAMES) {
           await w.page.goto('about:blank');
           await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
@@ -233,7 +228,7 @@ describe('each figure on the embed page, light and dark (screenshots for people 
 
   it('the reserved height holds: nothing below a figure moves when its numbers fill in', async () => {
     for (const width of [760, 360]) {
-      const w = await openPage(browser, 'about:blank', { viewport: { width, height: 1100 } });
+      const w = await openPage(browser(), 'about:blank', { viewport: { width, height: 1100 } });
       for (const name of FIGURE_NAMES) {
         await w.page.goto('about:blank');
         await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);

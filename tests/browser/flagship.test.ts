@@ -3,10 +3,11 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import type { Browser, CDPSession, Page } from 'playwright-core';
+import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium, timeLimit } from './harness.ts';
+import { timeLimit } from './harness.ts';
 import { dragAgainstPeer, describeAttempts } from './drag-cost.ts';
+import { useBrowser } from './use-browser.ts';
 
 const DIST = inject('distDir'); // what global-setup built
 const VIEWPORT = { width: 1000, height: 900 };
@@ -29,14 +30,13 @@ const onCircle = (cx: number, cy: number, i: number): [number, number] => {
 };
 
 describe('arbitrary-axis budgets', () => {
-  let browser: Browser;
+  const browser = useBrowser();
   let page: Page;
   let cdp: CDPSession;
   let start: { x: number; y: number };
 
   beforeAll(async () => {
-    browser = await launchChromium();
-    const context = await browser.newContext({ viewport: VIEWPORT });
+    const context = await browser().newContext({ viewport: VIEWPORT });
     page = await context.newPage();
     await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
     await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live');
@@ -47,14 +47,13 @@ describe('arbitrary-axis budgets', () => {
 
   afterAll(async () => {
     await page?.mouse.up().catch(() => {});
-    await browser?.close();
   });
 
   it('≤ 2 ms of main-thread time per pointermove over a 300-move drag, and no task over 50 ms', async () => {
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const longTask = timeLimit(50);
     // 20 warm-up moves, then 300 counted ones round a small circle about the handle (the tip stays on the sphere's front)
-    const { best, all } = await dragAgainstPeer({ page, cdp, browser, viewport: VIEWPORT, path: (p, i) => onCircle(p.x, p.y, i), budget: 2, longTaskLimit: longTask.limit });
+    const { best, all } = await dragAgainstPeer({ page, cdp, browser: browser(), viewport: VIEWPORT, path: (p, i) => onCircle(p.x, p.y, i), budget: 2, longTaskLimit: longTask.limit });
     const axis1 = await page.evaluate(() => (document.querySelector('tg-figure') as Fig).state.axis);
     const frames = await page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
     console.log(`[flagship] main-thread time per pointermove (CDP TaskDuration ÷ 300), ${describeAttempts(all)}; frames so far ${frames}`);

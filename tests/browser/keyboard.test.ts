@@ -2,9 +2,10 @@
 // page.keyboard and no mouse at all — Tab into the figure, move the axis with the arrow keys (it stays a unit vector),
 // change θ with + and −, the θ slider, Play/Pause and the step chooser, read the live region (it says the axis and the
 // angle in numbers), see the focus at every stop, and Tab out again (no keyboard trap).
-import type { Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium, openPage, type WatchedPage } from './harness.ts';
+import { openPage, type WatchedPage } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
 const FIG = 'tg-figure[name="arbitrary-axis"]';
 const DEG = Math.PI / 180;
@@ -14,7 +15,7 @@ interface Fig extends HTMLElement {
   status: string;
 }
 
-let browser: Browser;
+const browser = useBrowser();
 let w: WatchedPage;
 let page: Page;
 
@@ -70,10 +71,9 @@ function azEl(v: V3): { az: number; el: number } {
 }
 
 beforeAll(async () => {
-  browser = await launchChromium();
   // A reader following a link to the figure (#fig-arbitrary-axis), as from the contents or a cross-reference:
   // the fragment sets where sequential focus navigation starts, so the next Tab goes on from the figure.
-  w = await openPage(browser, `${inject('siteUrl')}#fig-arbitrary-axis`, { viewport: { width: 1280, height: 900 }, colorScheme: 'light' });
+  w = await openPage(browser(), `${inject('siteUrl')}#fig-arbitrary-axis`, { viewport: { width: 1280, height: 900 }, colorScheme: 'light' });
   page = w.page;
   await page.waitForFunction((s) => (document.querySelector(s) as Fig | null)?.status === 'live', FIG, { timeout: 30_000 });
   await page.evaluate(() => {
@@ -83,7 +83,6 @@ beforeAll(async () => {
 });
 afterAll(async () => {
   await w?.close();
-  await browser?.close();
 });
 
 describe('keyboard only: the arbitrary-axis figure on the chapter page', () => {
@@ -255,7 +254,7 @@ describe('keyboard only: a free handle (the cross figure’s a), from the zero v
   const len = (v: V3) => Math.hypot(...v);
 
   beforeAll(async () => {
-    fw = await openPage(browser, `${inject('siteUrl')}embed.html#figure=cross&a=0,0,0`, { viewport: { width: 800, height: 1000 } });
+    fw = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=cross&a=0,0,0`, { viewport: { width: 800, height: 1000 } });
     await fw.page.waitForFunction((s) => (document.querySelector(s) as unknown as { status: string } | null)?.status === 'live', CROSS, { timeout: 30_000 });
     for (let i = 0; i < 8; i++) {
       await fw.page.keyboard.press('Tab');

@@ -3,20 +3,16 @@
 // contained: on the chapter page each contained box that is re-laid out costs about 0.35 ms, so 48 contained cells
 // made a panel update of the flagship figure cost 15–19 ms of layout; four contained grids cost 2–4 (measured
 // 2026-12-18, forced layout after writing every cell). The second test holds the chapter to that.
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { Browser } from 'playwright-core';
+import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
-import { gotoPage, launchChromium } from './harness.ts';
+import { gotoPage } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
-let browser: Browser;
+const browser = useBrowser();
 let url: string;
 
-beforeAll(async () => {
-  browser = await launchChromium();
+beforeAll(() => {
   url = inject('siteUrl');
-});
-afterAll(async () => {
-  await browser?.close();
 });
 
 interface Grid { w: number; h: number; tw: number; th: number; contain: string; cells: string[] }
@@ -24,7 +20,7 @@ interface Grid { w: number; h: number; tw: number; th: number; contain: string; 
 describe('live matrices: one contained box each, the size of its grid', () => {
   for (const width of [1440, 360]) {
     it(`every matrix of every figure at ${width} px`, async () => {
-      const context = await browser.newContext({ viewport: { width, height: 900 } });
+      const context = await browser().newContext({ viewport: { width, height: 900 } });
       try {
         const page = await context.newPage();
         let matrices = 0;
@@ -53,7 +49,7 @@ describe('live matrices: one contained box each, the size of its grid', () => {
   }
 
   it('on the chapter page, writing every number of the flagship figure lays out in a few ms, as on the embed page', async () => {
-    const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+    const context = await browser().newContext({ viewport: { width: 1440, height: 900 } });
     try {
       const page = await context.newPage();
       const cost = async (path: string, fig: string) => {

@@ -4,11 +4,12 @@
 // from the page's own live numbers and recomputed here with src/math from the final state. Plus the issue's drag
 // budget: main-thread time per pointermove ≤ 2 ms (CDP TaskDuration over a 300-move drag ÷ 300) and no task over 50 ms.
 import { cpus, loadavg } from 'node:os';
-import type { Browser, CDPSession, Page } from 'playwright-core';
+import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { determinant4, frameMatrix, multiply, orthonormalFrame, transpose4, type Mat4, type Vec3 } from '../../src/math/index.ts';
-import { launchChromium, openPage, timeLimit, type WatchedPage } from './harness.ts';
+import { openPage, timeLimit, type WatchedPage } from './harness.ts';
 import { dragAgainstPeer, describeAttempts } from './drag-cost.ts';
+import { useBrowser } from './use-browser.ts';
 
 const MB = 1024 * 1024;
 const VIEWPORT = { width: 800, height: 1000 };
@@ -19,16 +20,15 @@ interface Fig extends HTMLElement {
   handlePosition(id: string): { x: number; y: number } | null;
 }
 
-let browser: Browser;
+const browser = useBrowser({ args: ['--enable-precise-memory-info'] });
 let w: WatchedPage;
 let page: Page;
 let cdp: CDPSession;
 let url: string;
 
 beforeAll(async () => {
-  browser = await launchChromium({ args: ['--enable-precise-memory-info'] });
   url = `${inject('siteUrl')}embed.html#figure=arbitrary-axis`;
-  w = await openPage(browser, url, { viewport: VIEWPORT });
+  w = await openPage(browser(), url, { viewport: VIEWPORT });
   page = w.page;
   page.on('dialog', (d) => {
     w.problems.push(`dialog: ${d.message()}`);
@@ -40,7 +40,6 @@ beforeAll(async () => {
 });
 afterAll(async () => {
   await w?.close();
-  await browser?.close();
 });
 
 async function heapAfterGc(): Promise<number> {
@@ -242,7 +241,7 @@ describe('soak: embed.html#figure=arbitrary-axis', () => {
     await page.waitForTimeout(300);
     const axis0 = await page.evaluate(() => (document.querySelector('tg-figure') as unknown as Fig).state.axis);
     const longTask = timeLimit(50);
-    const { best, all } = await dragAgainstPeer({ page, cdp, browser, viewport: VIEWPORT, path: pathPoint, budget: 2, longTaskLimit: longTask.limit });
+    const { best, all } = await dragAgainstPeer({ page, cdp, browser: browser(), viewport: VIEWPORT, path: pathPoint, budget: 2, longTaskLimit: longTask.limit });
     const d = best.figure;
     console.log(
       `[soak] drag, 300 moves: ${describeAttempts(all)}. The attempt used: main thread ${d.taskMsPerMove.toFixed(2)} ms/move (CDP TaskDuration ÷ 300; CPU ${d.cpuMsPerMove.toFixed(2)} ms, script ${d.scriptMsPerMove.toFixed(2)} ms, layout ${d.layoutMsPerMove.toFixed(2)} ms, style ${d.styleMsPerMove.toFixed(2)} ms), ` +

@@ -1,23 +1,20 @@
 // Each figure's still in the reader's theme: the chapter shows NAME-dark.png when the page is dark (by the reader's
 // system or the theme button, with or without JavaScript) and NAME.png otherwise and in print, and fetches only the
 // one it shows; the element's own still (embed page, script-tag embeds) follows the figure's theme.
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { Browser, BrowserContextOptions, Page } from 'playwright-core';
-import { gotoPage, launchChromium } from './harness.ts';
+import { beforeAll, describe, expect, inject, it } from 'vitest';
+import type { BrowserContextOptions, Page } from 'playwright-core';
+import { gotoPage } from './harness.ts';
+import { useBrowser } from './use-browser.ts';
 
-let browser: Browser;
+const browser = useBrowser();
 let url: string;
 
-beforeAll(async () => {
-  browser = await launchChromium();
+beforeAll(() => {
   url = inject('siteUrl');
-});
-afterAll(async () => {
-  await browser?.close();
 });
 
 async function open(path: string, options: BrowserContextOptions): Promise<{ page: Page; stills: string[]; errors: string[]; close: () => Promise<void> }> {
-  const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, ...options });
+  const context = await browser().newContext({ viewport: { width: 1440, height: 900 }, ...options });
   const page = await context.newPage();
   const stills: string[] = [];
   const errors: string[] = [];
@@ -146,7 +143,7 @@ describe('the element’s own still follows the figure’s theme', () => {
   });
 
   it('back to a theme whose still is cached while the other one loads: that fetch finishes (none aborted), then the last theme’s shows', async () => {
-    const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'light' });
+    const context = await browser().newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'light' });
     try {
       const page = await context.newPage();
       // No WebGL: the figure stays on its still, so every theme change is the still's to follow.

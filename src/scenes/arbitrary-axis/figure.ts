@@ -19,7 +19,7 @@ import {
   type Vec4,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveMark, liveText, segmented, slider, toggle } from '../../embed/dom.ts';
+import { degreeSlider, fmt, fmtDeg, h, liveMark, liveText, segmented, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 
@@ -111,15 +111,7 @@ export default defineFigure<State, Derived>({
   },
 
   panel(ctx) {
-    const angle = slider({
-      label: h('span', { class: 'm' }, 'θ'),
-      min: -180,
-      max: 180,
-      step: 1,
-      value: Math.round((ctx.getState().angle * 180) / Math.PI),
-      format: (x) => `${fmt(x, 0)}°`,
-      onInput: (x) => ctx.setState({ angle: (x * Math.PI) / 180 }),
-    });
+    const angle = degreeSlider('θ', ctx.getState().angle, (angle) => ctx.setState({ angle }));
     const play = toggle('Play', 'Pause', (on) => ctx.setState({ playing: on }));
     const steps = segmented<number>(
       'Step of R(θ, v) = R R(θ, z) Rᵀ',
@@ -158,7 +150,7 @@ export default defineFigure<State, Derived>({
 
     return {
       update(s, d) {
-        angle.set(Math.round((s.angle * 180) / Math.PI));
+        angle.set(s.angle);
         play.set(s.playing);
         steps.set(s.step);
         mProduct.update(d.Rv);

@@ -2,7 +2,7 @@
 // space, and the live product R(θ, ·)[p 1]ᵀ shows it landing where the matrix's column says (the cyclic rule at 90°).
 import { cross, maxAbsDiff, rotationX, rotationY, rotationZ, transform, translation, type Mat4, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveMark, liveText, segmented, slider } from '../../embed/dom.ts';
+import { check, degreeSlider, fmt, fmtDeg, h, liveMark, liveText, segmented } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 import { tube } from './tube.ts';
@@ -65,16 +65,6 @@ function math(...parts: (string | [string] | Node)[]): HTMLElement {
   return el;
 }
 
-/** A check: its parts with one space between each (.check is inline text, not a flex row). */
-function check(...parts: (Node | string)[]): HTMLElement {
-  const el = h('span', { class: 'check' });
-  parts.forEach((p, i) => {
-    if (i) el.append(' ');
-    el.append(p);
-  });
-  return el;
-}
-
 export default defineFigure<State, Derived>({
   schema,
   angleField: 'angle',
@@ -129,15 +119,7 @@ export default defineFigure<State, Derived>({
       NAMES.map((n) => ({ value: n, text: math('about ', [n]), title: `R(θ, ${n}) (${EQUATION[n]})` })),
       (v) => ctx.setState({ about: v }),
     );
-    const angle = slider({
-      label: h('span', { class: 'm' }, 'θ'),
-      min: -180,
-      max: 180,
-      step: 1,
-      value: Math.round((ctx.getState().angle * 180) / Math.PI),
-      format: (x) => `${fmt(x, 0)}°`,
-      onInput: (x) => ctx.setState({ angle: (x * Math.PI) / 180 }),
-    });
+    const angle = degreeSlider('θ', ctx.getState().angle, (angle) => ctx.setState({ angle }));
     const probe = segmented<AxisName>(
       'Probe vector',
       NAMES.map((n) => ({ value: n, text: math('probe ', [n]) })),
@@ -191,7 +173,7 @@ export default defineFigure<State, Derived>({
       update(s, d) {
         about.set(s.about);
         probe.set(s.probe);
-        angle.set(Math.round((s.angle * 180) / Math.PI));
+        angle.set(s.angle);
         aboutName.set(s.about);
         probeName.set(s.probe);
         mR.update(d.R);

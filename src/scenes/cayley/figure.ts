@@ -21,7 +21,7 @@ import {
   type Vec3,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, h, liveMark, liveText, slider } from '../../embed/dom.ts';
+import { check, fmt, h, liveMark, liveText, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { tube } from '../axis-rotations/tube.ts';
 import { schema } from './state.ts';
@@ -95,15 +95,6 @@ function math(...parts: (string | [string] | Node)[]): HTMLElement {
 /** 𝕏 with a bold subscript v. */
 const Xv = () => h('span', {}, '𝕏', h('sub', {}, h('b', {}, 'v')));
 
-/** A check: its parts with one space between each (.check is inline text, not a flex row). */
-function check(...parts: (Node | string)[]): HTMLElement {
-  const el = h('span', { class: 'check' });
-  parts.forEach((p, i) => {
-    if (i) el.append(' ');
-    el.append(p);
-  });
-  return el;
-}
 const styled = (style: string, ...parts: (Node | string)[]) => {
   const el = check(...parts);
   el.setAttribute('style', style);

@@ -11,7 +11,7 @@ import {
   type Vec3,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveText, segmented, slider } from '../../embed/dom.ts';
+import { degreeSlider, fmt, fmtDeg, h, liveText, segmented } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { schema } from './state.ts';
 
@@ -88,15 +88,7 @@ export default defineFigure<State, Derived>({
       [0, 1, 2, 3, 4, 5].map((k) => ({ value: k, text: k === 0 ? 'All' : String(k), title: WORDS[k] })),
       (v) => ctx.setState({ step: v }),
     );
-    const angle = slider({
-      label: h('span', { class: 'm' }, 'θ'),
-      min: -180,
-      max: 180,
-      step: 1,
-      value: Math.round((ctx.getState().angle * 180) / Math.PI),
-      format: (x) => `${fmt(x, 0)}°`,
-      onInput: (x) => ctx.setState({ angle: (x * Math.PI) / 180 }),
-    });
+    const angle = degreeSlider('θ', ctx.getState().angle, (angle) => ctx.setState({ angle }));
     const vx = h('button', { type: 'button', title: 'v = x: d = 0, so step 1 is the identity' }, 'v = x');
     vx.addEventListener('click', () => ctx.setState({ axis: [1, 0, 0] }));
     ctx.controls.append(steps.el, angle.el, vx);
@@ -124,7 +116,7 @@ export default defineFigure<State, Derived>({
     return {
       update(s, d) {
         steps.set(s.step);
-        angle.set(Math.round((s.angle * 180) / Math.PI));
+        angle.set(s.angle);
         const upto = s.step === 0 ? 5 : s.step;
         views.forEach((m, i) => {
           m.update(d.steps[i]);

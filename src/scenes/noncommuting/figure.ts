@@ -2,7 +2,7 @@
 // the same two turns in the other order; the tip of x traces each route. About x and y they part; about z they agree.
 import { maxAbsDiff, multiply, rotationX, rotationY, rotationZ, scale, transform, translation, type Mat4, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveMark, liveText, segmented, slider } from '../../embed/dom.ts';
+import { check, degreeSlider, fmt, fmtDeg, h, liveMark, liveText, segmented } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import type { Label } from '../kit.ts';
 import { schema } from './state.ts';
@@ -113,16 +113,6 @@ const NAMES: Record<Pair, { left: (string | [string])[]; right: (string | [strin
 };
 const flatText = (parts: (string | [string])[]) => parts.map((p) => (Array.isArray(p) ? p[0] : p)).join('');
 
-/** A check: its parts with one space between each (.check is inline text, not a flex row). */
-function check(...parts: (Node | string)[]): HTMLElement {
-  const el = h('span', { class: 'check' });
-  parts.forEach((p, i) => {
-    if (i) el.append(' ');
-    el.append(p);
-  });
-  return el;
-}
-
 export default defineFigure<State, Derived>({
   schema,
   angleField: 'theta',
@@ -159,16 +149,7 @@ export default defineFigure<State, Derived>({
       ],
       (v) => ctx.setState({ pair: v }),
     );
-    const angleSlider = (label: string, field: 'theta' | 'phi') =>
-      slider({
-        label: h('span', { class: 'm' }, label),
-        min: -180,
-        max: 180,
-        step: 1,
-        value: Math.round((ctx.getState()[field] * 180) / Math.PI),
-        format: (x) => `${fmt(x, 0)}°`,
-        onInput: (x) => ctx.setState({ [field]: x * DEG }),
-      });
+    const angleSlider = (label: string, field: 'theta' | 'phi') => degreeSlider(label, ctx.getState()[field], (a) => ctx.setState({ [field]: a }));
     const theta = angleSlider('θ', 'theta');
     const phi = angleSlider('φ', 'phi');
     const demos = h('span', { class: 'row', role: 'group', 'aria-label': 'One-click examples' });
@@ -216,8 +197,8 @@ export default defineFigure<State, Derived>({
     return {
       update(s, d) {
         pair.set(s.pair);
-        theta.set(Math.round((s.theta * 180) / Math.PI));
-        phi.set(Math.round((s.phi * 180) / Math.PI));
+        theta.set(s.theta);
+        phi.set(s.phi);
         const yx = s.pair === 'y-x';
         for (const c of [capL, capR]) {
           c.yx.style.display = yx ? '' : 'none';

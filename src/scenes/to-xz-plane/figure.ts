@@ -3,7 +3,7 @@
 import { geometricAngles, maxAbsDiff, rotationX, rotationY, toXZPlane, transform, unitize, type Mat4, type Vec3 } from '../../math/index.ts';
 import { CircleGeometry, DoubleSide, Mesh, MeshBasicMaterial } from 'three';
 import { defineFigure } from '../contract.ts';
-import { fmt, fmtDeg, h, liveMark, liveText, slider, toggle } from '../../embed/dom.ts';
+import { check, fmt, fmtDeg, h, liveMark, liveText, slider, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { tube } from '../axis-rotations/tube.ts';
 import type { Label } from '../kit.ts';
@@ -68,16 +68,6 @@ function path(out: Float64Array, from: Vec3, angle: number): void {
     out[3 * i + 1] = p[1];
     out[3 * i + 2] = p[2];
   }
-}
-
-/** A check: its parts with one space between each (.check is inline text, not a flex row). */
-function check(...parts: (Node | string)[]): HTMLElement {
-  const el = h('span', { class: 'check' });
-  parts.forEach((p, i) => {
-    if (i) el.append(' ');
-    el.append(p);
-  });
-  return el;
 }
 
 export default defineFigure<State, Derived>({
