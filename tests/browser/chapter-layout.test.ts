@@ -192,6 +192,23 @@ describe.each(WIDTHS)('at %i px', (width) => {
     expect(r.captions, 'figure captions left without isolation').toBe(0);
   });
 
+  it('asks the GPU process to filter nothing beneath or on any box (no backdrop-filter or filter, the contents menu open too)', async () => {
+    // A backdrop blur (the top bar had one) is redone for every frame drawn: in software GL it cost Lighthouse
+    // desktop 7–14 points and a drag on this page about 10 % of its main-thread time (src/app/chapter.css, .topbar).
+    const { page, context } = await open(width);
+    const filtered = () => page.evaluate(() => [...document.querySelectorAll('*')].flatMap((el) => [null, '::before', '::after'].map((pseudo) => {
+      const s = getComputedStyle(el, pseudo);
+      return s.backdropFilter !== 'none' || s.filter !== 'none' ? `${el.tagName.toLowerCase()}${el.className && typeof el.className === 'string' ? `.${el.className.split(' ')[0]}` : ''}${pseudo ?? ''}: ${s.backdropFilter} ${s.filter}` : '';
+    })).filter(Boolean));
+    const closed = await filtered();
+    const menu = page.locator('.toc-menu summary');
+    if (await menu.isVisible()) await menu.click();
+    const open_ = await filtered();
+    await context.close();
+    expect(closed).toEqual([]);
+    expect(open_).toEqual([]);
+  });
+
   it('has the contents (sidebar when wide, a menu when narrow) and marks the section being read', async () => {
     const { page, context } = await open(width);
     const side = page.locator('.toc-side');
