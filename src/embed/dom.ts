@@ -68,6 +68,7 @@ export interface DegreeSlider {
   set(rad: number): void;
 }
 
+/** `degreeSlider('θ', state.angle, (angle) => ctx.setState({ angle }))`; a string label is set in italic serif. */
 export function degreeSlider(label: Node | string, rad: number, onInput: (rad: number) => void): DegreeSlider {
   const toDeg = (r: number) => Math.round((r * 180) / Math.PI);
   const s = slider({
