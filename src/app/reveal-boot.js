@@ -2,7 +2,11 @@
 // src/content/vite-plugin.ts), this marks the page `tg-later`: chapter.css then leaves every block of every section,
 // and the footer, out of the layout (display: none, screens only; print and no-JS readers get the whole page at
 // once). From DOMContentLoaded on, the blocks come back in document order, a few at a time: each slice adds as many
-// blocks as the last slice's time says fit in about SLICE_MS (counted in elements), lays them out, and yields. Laid
+// blocks as the last slice's time says fit in about SLICE_MS (counted in elements), lays them out, and yields.
+// Once the first screen is filled, a block of more than SPLIT elements comes in parts (its formulas; a big formula's
+// accessible MathML copy and each piece of its drawing, KaTeX's .base boxes), each part left out (`tg-wait`) until
+// its slice: one block was up to 1,041 elements, 30–60 ms of style and layout in one slice here, 4× that in
+// Lighthouse's mobile simulation. The parts appear below what the reader sees, so nothing visible moves. Laid
 // out in one go, the chapter (34,000 elements, most of them KaTeX's) was tasks of up to 0.4 s on a desktop and
 // seconds on a phone, while the page could neither scroll nor answer. In slices the first screen is drawn at once,
 // the rest follows within seconds, and nothing moves (blocks only ever appear below what is laid out; the footer
@@ -22,14 +26,18 @@
 // wrong here shows the whole page.
 (function (w, d) {
   var root = d.documentElement;
-  var SLICE_MS = 8; // a slice is one task; under Lighthouse's 4× mobile CPU slowdown, 8 ms counts as 32, under 50
+  var SLICE_MS = 6; // a slice is one task; under Lighthouse's 4× mobile CPU slowdown, 6 ms counts as 24, under 50
+  var SPLIT = 160; // elements: a bigger block comes in parts (past the first screen)
+  var MATHML = 4; // a MathML element counts as this many others
+  var MATH_NS = 'http://www.w3.org/1998/Math/MathML';
   var STEP_SCREENS = 10;
   var nav = w.performance && performance.getEntriesByType ? performance.getEntriesByType('navigation')[0] : null;
   var restores = nav && (nav.type === 'reload' || nav.type === 'back_forward');
   if (w.location.hash || restores || !w.Element || !Element.prototype.closest) return;
   root.classList.add('tg-later');
 
-  var blocks = null;
+  var items = null; // what is to be shown, in document order: the blocks, and the parts of a block that comes in parts
+  var isPart = []; // isPart[i]: items[i] is a part (shown by removing tg-wait), not a block (shown by adding tg-in)
   var chapter = null;
   var next = 0;
   var laidBottom = 0; // document y of the end of what is laid out
@@ -38,13 +46,58 @@
   var done = false;
 
   function list() {
-    if (!blocks) {
+    if (!items) {
       chapter = d.querySelector('.chapter');
-      blocks = Array.prototype.slice.call(d.querySelectorAll('.chapter > section > *'));
+      items = Array.prototype.slice.call(d.querySelectorAll('.chapter > section > *'));
       var footer = d.querySelector('body > footer');
-      if (footer) blocks.push(footer);
+      if (footer) items.push(footer);
+      for (var i = 0; i < items.length; i++) isPart.push(false);
     }
-    return blocks;
+    return items;
+  }
+
+  /** What showing e costs, in elements; a MathML element counts as MATHML (its layout is that much dearer here:
+   *  one formula's 165-element MathML copy took 24 ms alone, its 800-element drawing 11 ms). */
+  function size(e) {
+    return 1 + e.getElementsByTagName('*').length + (MATHML - 1) * e.getElementsByTagNameNS(MATH_NS, '*').length;
+  }
+
+  /** The parts a big block comes in, in document order: each formula, and of a big formula its MathML copy and the
+   *  pieces of its drawing. */
+  function partsOf(block) {
+    var out = [];
+    var formulas = block.querySelectorAll('.katex');
+    for (var i = 0; i < formulas.length; i++) {
+      var f = formulas[i];
+      if (size(f) <= SPLIT) {
+        out.push(f);
+        continue;
+      }
+      var pieces = f.querySelectorAll(':scope > .katex-mathml, :scope > .katex-html > .base');
+      for (var j = 0; j < pieces.length; j++) out.push(pieces[j]);
+    }
+    return out;
+  }
+
+  /** Shows items[i]; returns its cost in elements (a block that comes in parts costs what is not in its parts). */
+  function take(i, split) {
+    var e = items[i];
+    if (isPart[i]) {
+      e.classList.remove('tg-wait');
+      return size(e);
+    }
+    var n = size(e);
+    if (split && n > SPLIT) {
+      var parts = partsOf(e);
+      for (var j = 0; j < parts.length; j++) {
+        parts[j].classList.add('tg-wait'); // while the block is still left out: no style work yet
+        n -= size(parts[j]);
+        items.splice(i + 1 + j, 0, parts[j]);
+        isPart.splice(i + 1 + j, 0, true);
+      }
+    }
+    e.classList.add('tg-in');
+    return n;
   }
 
   function finish() {
@@ -60,7 +113,7 @@
     if (done) return;
     try {
       var b = list();
-      while (next < b.length) b[next++].classList.add('tg-in');
+      while (next < b.length) take(next++, false);
     } catch (e) {
       root.classList.remove('tg-later');
     }
@@ -87,8 +140,8 @@
       var t0 = performance.now();
       var first = next;
       var n = 0;
-      while (next < b.length && (next === first || n < budget)) n += 1 + b[next++].getElementsByTagName('*').length;
-      for (var i = first; i < next; i++) b[i].classList.add('tg-in');
+      var filled = laidBottom > w.scrollY + w.innerHeight; // the first screen is shown whole, block by block
+      while (next < b.length && (next === first || n < budget)) n += take(next++, filled);
       void b[next - 1].offsetHeight; // lay them out now, inside this slice's time: one layout per slice
       // The next slice's size, from this one's time (style and layout work goes with the number of elements).
       var ratio = SLICE_MS / Math.max(0.5, performance.now() - t0);

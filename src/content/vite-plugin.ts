@@ -1,5 +1,6 @@
 // Vite plugin: renders chapters/ into the chapter page (dev and build), ships KaTeX's CSS with woff2 fonts only,
-// preloads the first screen's two faces, and adds the tiny boot script that must run before first paint.
+// preloads the first screen's two faces, and adds the tiny boot script (the part that must run before first paint,
+// and the rest of the chapter's faces asked for right after it).
 //
 // Content errors fail `vite build` with file:line; in dev they are shown on the page. TG_CONTENT_ERRORS=warn turns
 // them into warnings for a build of a chapter that is still being written.
@@ -9,21 +10,27 @@ import { dirname, resolve } from 'node:path';
 import type { Plugin, ResolvedConfig } from 'vite';
 import { renderChapter, renderToc, type Chapter } from './render.ts';
 import { escapeHtml } from './math.ts';
+import { CHAPTER_FACES, faceDescriptors, FIRST_SCREEN_FACES } from './katex-faces.ts';
 
 export interface ChapterPluginOptions {
   /** Folder of the chapter's *.md files. */
   dir: string;
 }
 
-/** Classic scripts that must run before first paint, each with its own job, sent as ONE blocking script (the CSP
- *  forbids inline ones, and each extra blocking request delays the first paint): the remembered theme, and the
- *  first layout in slices. */
-const BOOT_SOURCES = ['../app/theme-boot.js', '../app/reveal-boot.js'].map((f) => resolve(import.meta.dirname, f));
+/** Classic scripts sent as ONE blocking script (the CSP forbids inline ones, and each extra blocking request delays
+ *  the first paint), each with its own job: the remembered theme and the first layout in slices, which must run
+ *  before first paint, and the chapter's KaTeX faces, asked for right after it. */
+const BOOT_SOURCES = ['../app/theme-boot.js', '../app/reveal-boot.js', '../app/fonts-boot.js'].map((f) => resolve(import.meta.dirname, f));
 const BOOT_DEV_URL = '/@tg/boot.js';
-/** The boot sources joined, without their whole-line comments (they are read here, not by the browser). */
-const bootSource = () => BOOT_SOURCES.map((f) => readFileSync(f, 'utf8').replace(/^[ \t]*\/\/.*\n/gm, '')).join('\n');
-/** Faces the first screen needs (body math is Main-Regular + Math-Italic); the rest load when used. */
-const PRELOAD_FACES = ['KaTeX_Main-Regular', 'KaTeX_Math-Italic'];
+const FACES_SLOT = '/*tg:faces*/ []';
+
+/** The boot sources joined, without their whole-line comments (they are read here, not by the browser), with the
+ *  chapter's KaTeX faces (src/content/katex-faces.ts) filled in for fonts-boot.js. */
+export function bootSource(): string {
+  const source = BOOT_SOURCES.map((f) => readFileSync(f, 'utf8').replace(/^[ \t]*\/\/.*\n/gm, '')).join('\n');
+  if (!source.includes(FACES_SLOT)) throw new Error(`[tg-chapter] the boot scripts have no ${FACES_SLOT} for the chapter's faces`);
+  return source.replace(FACES_SLOT, JSON.stringify(CHAPTER_FACES.map(faceDescriptors)));
+}
 
 /** Keeps only the woff2 source of each KaTeX @font-face (every browser that runs this page reads woff2). */
 export function woff2Only(css: string): string {
@@ -115,7 +122,7 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
 
           const head: string[] = [`<script src="${dev ? BOOT_DEV_URL : `./${bootFile}`}"></script>`];
           if (ctx.bundle) {
-            for (const face of PRELOAD_FACES) {
+            for (const face of FIRST_SCREEN_FACES) {
               const asset = Object.keys(ctx.bundle).find((f) => new RegExp(`(^|/)${face}-[\\w-]+\\.woff2$`).test(f));
               if (asset) head.push(`<link rel="preload" href="./${asset}" as="font" type="font/woff2" crossorigin>`);
               else config.logger.warn(`[tg-chapter] no ${face}.woff2 in the bundle to preload`);

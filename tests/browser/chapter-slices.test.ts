@@ -13,12 +13,24 @@ beforeAll(() => {
   url = inject('siteUrl');
 });
 
-type Rec = { atDcl: number | null; laterAtDcl: boolean; frames: number[]; heights: number[]; shifts: number; events: number; scripts: Array<{ url: string; ms: number }> };
+type Rec = {
+  atDcl: number | null;
+  laterAtDcl: boolean;
+  frames: number[];
+  heights: number[];
+  /** Per frame: how many parts of blocks are still left out (tg-wait). */
+  waits: number[];
+  /** The least, over the frames, of (top of a block with a part left out − the viewport's height): ≥ 0 when no such block was on screen. */
+  waitTop: number;
+  shifts: number;
+  events: number;
+  scripts: Array<{ url: string; ms: number }>;
+};
 
 /** Before any page script: what the page looks like at DOMContentLoaded and at each frame, its shifts and its slow frames' scripts. */
 const RECORDER = () => {
   const shown = () => document.querySelectorAll('.chapter > section > .tg-in').length;
-  const rec: Rec = { atDcl: null, laterAtDcl: false, frames: [], heights: [], shifts: 0, events: 0, scripts: [] };
+  const rec: Rec = { atDcl: null, laterAtDcl: false, frames: [], heights: [], waits: [], waitTop: Infinity, shifts: 0, events: 0, scripts: [] };
   (window as unknown as { __rec: Rec }).__rec = rec;
   document.addEventListener('DOMContentLoaded', () => {
     rec.atDcl = shown();
@@ -28,6 +40,12 @@ const RECORDER = () => {
   const frame = () => {
     rec.frames.push(shown());
     rec.heights.push(document.documentElement.scrollHeight);
+    const waiting = document.querySelectorAll('.tg-wait');
+    rec.waits.push(waiting.length);
+    for (const part of waiting) {
+      const block = part.closest('.chapter > section > *');
+      if (block) rec.waitTop = Math.min(rec.waitTop, block.getBoundingClientRect().top - innerHeight);
+    }
     if (!document.documentElement.hasAttribute('data-tg-laid-out')) requestAnimationFrame(frame);
   };
   requestAnimationFrame(frame);
@@ -54,8 +72,8 @@ async function open(width: number, path = '', waitUntil: 'load' | 'domcontentloa
 
 const hiddenBlocks = (page: Page) =>
   page.evaluate(() =>
-    [...document.querySelectorAll('.chapter > section > *, body > footer')]
-      .filter((e) => getComputedStyle(e).display === 'none')
+    [...document.querySelectorAll('.chapter > section > *, body > footer, .tg-wait')]
+      .filter((e) => getComputedStyle(e).display === 'none' || e.classList.contains('tg-wait'))
       .map((e) => `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}.${e.className}`),
   );
 const laidOut = (page: Page) => page.evaluate(() => document.documentElement.hasAttribute('data-tg-laid-out'));
@@ -87,6 +105,10 @@ describe('the chapter lays itself out in slices', () => {
         const heights = [...new Set(rec.heights.filter((h) => h > 0))];
         expect(heights.length, `heights seen: ${heights.join(', ')}`).toBeLessThanOrEqual(width < 600 ? 16 : 8);
         expect(await hiddenBlocks(page)).toEqual([]);
+        // Big blocks came in parts, never one on screen, and every part is in at the end.
+        expect(Math.max(...rec.waits), 'no block came in parts').toBeGreaterThan(0);
+        expect(rec.waitTop, 'a block on screen came in parts').toBeGreaterThanOrEqual(0);
+        expect(await page.evaluate(() => document.querySelectorAll('.tg-wait').length)).toBe(0);
         expect(rec.events).toBe(1);
         expect(rec.shifts).toBe(0);
         expect(errors).toEqual([]);
@@ -106,7 +128,7 @@ describe('the chapter lays itself out in slices', () => {
       const longest = Math.max(0, ...slices);
       const { limit, why } = timeLimit(50);
       console.log(`[slices] the longest slice in a slow frame: ${longest} ms (${slices.length} slice(s) in slow frames); limit ${limit} ms, ${why}`);
-      // A slice stops after 8 ms, but one block (a long display equation) can take more on its own.
+      // A slice stops after about 6 ms, but one part (a big formula's MathML copy) can take more on its own.
       expect(longest, `the longest slice in a slow frame: ${longest} ms (${slices.length} slices in slow frames); limit ${limit} ms, ${why}`).toBeLessThanOrEqual(limit);
     } finally {
       await context.close();

@@ -2,7 +2,9 @@
 import { describe, expect, it } from 'vitest';
 import { relative, resolve } from 'node:path';
 import { renderChapter, renderSources, renderToc } from '../../src/content/render.ts';
-import { woff2Only } from '../../src/content/vite-plugin.ts';
+import { bootSource, woff2Only } from '../../src/content/vite-plugin.ts';
+import { CHAPTER_FACES, faceDescriptors, FIRST_SCREEN_FACES } from '../../src/content/katex-faces.ts';
+import { readFileSync } from 'node:fs';
 import { texToPlain } from '../../src/content/math.ts';
 
 const fixture = (name: string) => resolve(import.meta.dirname, 'fixtures', name);
@@ -190,5 +192,37 @@ describe('KaTeX CSS', () => {
   it('keeps only the woff2 source of each face', () => {
     const css = '@font-face{font-family:KaTeX_AMS;src:url(fonts/KaTeX_AMS-Regular.woff2) format("woff2"),url(fonts/KaTeX_AMS-Regular.woff) format("woff"),url(fonts/KaTeX_AMS-Regular.ttf) format("truetype")}';
     expect(woff2Only(css)).toBe('@font-face{font-family:KaTeX_AMS;src:url(fonts/KaTeX_AMS-Regular.woff2) format("woff2")}');
+  });
+});
+
+describe('the chapter\'s KaTeX faces (src/content/katex-faces.ts)', () => {
+  // KaTeX's own stylesheet is the oracle: each face's @font-face names its file, family, weight and style.
+  const css = readFileSync(resolve(import.meta.dirname, '../../node_modules/katex/dist/katex.css'), 'utf8');
+  const declared = new Map<string, [string, string, string]>();
+  for (const m of css.matchAll(/@font-face\s*{([^}]*)}/g)) {
+    const body = m[1]!;
+    const file = /url\(fonts\/(KaTeX_[\w-]+)\.woff2\)/.exec(body)?.[1];
+    const prop = (name: string) => new RegExp(`${name}:\\s*([^;]+);?`).exec(body)?.[1]?.trim().replace(/^["']|["']$/g, '');
+    const weight = prop('font-weight')!;
+    // CSS Fonts: the keywords normal and bold are the weights 400 and 700 (FontFace.weight reports the number).
+    if (file) declared.set(file, [prop('font-family')!, ({ normal: '400', bold: '700' } as Record<string, string>)[weight] ?? weight, prop('font-style')!]);
+  }
+
+  it('names faces KaTeX has, with the descriptors its stylesheet gives them', () => {
+    expect(declared.size).toBeGreaterThan(15);
+    for (const face of CHAPTER_FACES) expect(faceDescriptors(face), face).toEqual(declared.get(face));
+    for (const face of FIRST_SCREEN_FACES) expect(CHAPTER_FACES as readonly string[]).toContain(face);
+  });
+
+  it('maps every KaTeX face name, and refuses what is not one', () => {
+    for (const [face, d] of declared) expect(faceDescriptors(face), face).toEqual(d);
+    for (const bad of ['KaTeX_Main', 'Main-Bold', 'KaTeX_Main-Heavy', '']) expect(() => faceDescriptors(bad)).toThrow(/not a KaTeX face name/);
+  });
+
+  it('fills them into the boot script, once, as [family, weight, style]', () => {
+    const boot = bootSource();
+    expect(boot).not.toContain('/*tg:faces*/');
+    expect(boot).toContain(`var FACES = ${JSON.stringify(CHAPTER_FACES.map(faceDescriptors))};`);
+    expect(boot).toContain('["KaTeX_Size3","400","normal"]');
   });
 });
