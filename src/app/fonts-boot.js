@@ -11,8 +11,9 @@
     try {
       d.fonts.forEach(function (f) {
         var family = f.family.replace(/^["']|["']$/g, '');
+        var weight = f.weight === 'normal' ? '400' : f.weight === 'bold' ? '700' : String(f.weight);
         for (var i = 0; i < FACES.length; i++) {
-          if (FACES[i][0] === family && FACES[i][1] === String(f.weight) && FACES[i][2] === f.style) {
+          if (FACES[i][0] === family && FACES[i][1] === weight && FACES[i][2] === f.style) {
             f.load().catch(function () {}); // a face that fails shows in the fallback font, as it would anyway
           }
         }
