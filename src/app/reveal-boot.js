@@ -41,6 +41,8 @@
   var chapter = null;
   var next = 0;
   var laidBottom = 0; // document y of the end of what is laid out
+  var partial = null; // the block shown without some of its parts yet, if any (only ever the last block shown)
+  var partialLast = -1; // the index of its last part in items
   var reserved = 0;
   var budget = 150; // elements per slice, adapted to take about SLICE_MS
   var done = false;
@@ -84,11 +86,16 @@
     var e = items[i];
     if (isPart[i]) {
       e.classList.remove('tg-wait');
+      if (i === partialLast) partial = null;
       return size(e);
     }
     var n = size(e);
     if (split && n > SPLIT) {
       var parts = partsOf(e);
+      if (parts.length) {
+        partial = e;
+        partialLast = i + parts.length;
+      }
       for (var j = 0; j < parts.length; j++) {
         parts[j].classList.add('tg-wait'); // while the block is still left out: no style work yet
         n -= size(parts[j]);
@@ -174,7 +181,9 @@
     w.scrollTo(0, d.documentElement.scrollHeight);
   }
   function onScroll() {
-    if (laidBottom && w.scrollY + 1.5 * w.innerHeight > laidBottom) all(); // the reader is about to see the gap
+    // Where the gap begins: the end of what is laid out, or the top of a block still missing some of its parts.
+    var gap = partial ? partial.getBoundingClientRect().top + w.scrollY : laidBottom;
+    if (laidBottom && w.scrollY + 1.5 * w.innerHeight > gap) all(); // the reader is about to see the gap
   }
   function onHash() {
     all();

@@ -201,6 +201,29 @@ describe('what the reader asks for comes at once', () => {
     }
   });
 
+  it('scrolling to a block still missing some of its parts lays out the rest at once', async () => {
+    const { page, context } = await open(320, '', 'domcontentloaded');
+    try {
+      // As soon as a block is shown without some of its parts, bring its top just into view.
+      const block = await page.evaluate(
+        () =>
+          new Promise<string>((done) => {
+            const tick = () => {
+              const b = document.querySelector('.tg-wait')?.closest('.chapter > section > *');
+              if (!b) return void requestAnimationFrame(tick);
+              scrollTo(0, b.getBoundingClientRect().top + scrollY - innerHeight + 20);
+              done(`${b.tagName.toLowerCase()}.${b.className} (${Math.round(b.getBoundingClientRect().height)} px tall)`);
+            };
+            tick();
+          }),
+      );
+      await expect.poll(() => laidOut(page), { timeout: 2000 }).toBe(true);
+      expect(await hiddenBlocks(page), `scrolled to ${block}`).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+
   it('scrolling to where nothing is laid out yet lays out the rest', async () => {
     const { page, context } = await open(1440, '', 'domcontentloaded');
     try {
