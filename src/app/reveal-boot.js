@@ -36,13 +36,10 @@
   if (w.location.hash || restores || !w.Element || !Element.prototype.closest) return;
   root.classList.add('tg-later');
 
-  var items = null; // what is to be shown, in document order: the blocks, and the parts of a block that comes in parts
-  var isPart = []; // isPart[i]: items[i] is a part (shown by removing tg-wait), not a block (shown by adding tg-in)
+  var items = null; // what is to be shown, in document order: the blocks, and the parts (tg-wait) of a block in parts
   var chapter = null;
   var next = 0;
   var laidBottom = 0; // document y of the end of what is laid out
-  var partial = null; // the block shown without some of its parts yet, if any (only ever the last block shown)
-  var partialLast = -1; // the index of its last part in items
   var reserved = 0;
   var budget = 150; // elements per slice, adapted to take about SLICE_MS
   var done = false;
@@ -53,7 +50,6 @@
       items = Array.prototype.slice.call(d.querySelectorAll('.chapter > section > *'));
       var footer = d.querySelector('body > footer');
       if (footer) items.push(footer);
-      for (var i = 0; i < items.length; i++) isPart.push(false);
     }
     return items;
   }
@@ -84,23 +80,17 @@
   /** Shows items[i]; returns its cost in elements (a block that comes in parts costs what is not in its parts). */
   function take(i, split) {
     var e = items[i];
-    if (isPart[i]) {
+    if (e.classList.contains('tg-wait')) {
       e.classList.remove('tg-wait');
-      if (i === partialLast) partial = null;
       return size(e);
     }
     var n = size(e);
     if (split && n > SPLIT) {
       var parts = partsOf(e);
-      if (parts.length) {
-        partial = e;
-        partialLast = i + parts.length;
-      }
       for (var j = 0; j < parts.length; j++) {
         parts[j].classList.add('tg-wait'); // while the block is still left out: no style work yet
         n -= size(parts[j]);
         items.splice(i + 1 + j, 0, parts[j]);
-        isPart.splice(i + 1 + j, 0, true);
       }
     }
     e.classList.add('tg-in');
@@ -181,9 +171,9 @@
     w.scrollTo(0, d.documentElement.scrollHeight);
   }
   function onScroll() {
-    // Where the gap begins: the end of what is laid out, or the top of a block still missing some of its parts.
-    var gap = partial ? partial.getBoundingClientRect().top + w.scrollY : laidBottom;
-    if (laidBottom && w.scrollY + 1.5 * w.innerHeight > gap) all(); // the reader is about to see the gap
+    // The reader is about to see the gap: where nothing is laid out, or a block's parts still left out (they come in
+    // document order, so all of them lie below the last part shown, at laidBottom).
+    if (laidBottom && w.scrollY + 1.5 * w.innerHeight > laidBottom) all();
   }
   function onHash() {
     all();

@@ -201,24 +201,32 @@ describe('what the reader asks for comes at once', () => {
     }
   });
 
-  it('scrolling to a block still missing some of its parts lays out the rest at once', async () => {
+  it('scrolling to where a block still misses some of its parts lays out the rest at once', async () => {
     const { page, context } = await open(320, '', 'domcontentloaded');
     try {
-      // As soon as a block is shown without some of its parts, bring its top just into view.
-      const block = await page.evaluate(
+      // As soon as a block is shown without some of its parts, scroll so that its last formula shown sits mid-screen
+      // (the parts left out all come after it) and, in the same task, before a slice could finish the block, hand
+      // the page that scroll; then count the parts it still misses. (The browser's own scroll event comes a frame
+      // later, when the slices may have moved on.)
+      const seen = await page.evaluate(
         () =>
-          new Promise<string>((done) => {
+          new Promise<{ block: string; missing: number }>((done) => {
             const tick = () => {
               const b = document.querySelector('.tg-wait')?.closest('.chapter > section > *');
               if (!b) return void requestAnimationFrame(tick);
-              scrollTo(0, b.getBoundingClientRect().top + scrollY - innerHeight + 20);
-              done(`${b.tagName.toLowerCase()}.${b.className} (${Math.round(b.getBoundingClientRect().height)} px tall)`);
+              const shown = [...b.querySelectorAll('.katex')].filter((k) => !k.closest('.tg-wait') && k.getBoundingClientRect().height > 0);
+              const end = (shown.at(-1) ?? b).getBoundingClientRect();
+              const block = `${b.tagName.toLowerCase()}.${b.className} (${shown.length} formula(s) shown)`;
+              scrollTo(0, (shown.length ? end.bottom : end.top) + scrollY - innerHeight / 2);
+              dispatchEvent(new Event('scroll'));
+              done({ block, missing: b.querySelectorAll('.tg-wait').length });
             };
             tick();
           }),
       );
-      await expect.poll(() => laidOut(page), { timeout: 2000 }).toBe(true);
-      expect(await hiddenBlocks(page), `scrolled to ${block}`).toEqual([]);
+      expect(seen.missing, `parts still left out of ${seen.block} once the page had the scroll`).toBe(0);
+      await chapterLaidOut(page);
+      expect(await hiddenBlocks(page)).toEqual([]);
     } finally {
       await context.close();
     }
