@@ -1,5 +1,11 @@
-// The page's ONE WebGLRenderer: a fixed, full-viewport, click-through canvas; each visible figure is drawn into its own
-// scissor rectangle (three.js manual, "multiple scenes"), on demand, with one requestAnimationFrame for all requests.
+// The page's ONE WebGLRenderer: a fixed, click-through canvas; each visible figure is drawn into its own scissor
+// rectangle (three.js manual, "multiple scenes"), on demand, with one requestAnimationFrame for all requests.
+//
+// The canvas covers the visible figures' stages, not the whole viewport (`canvasBox`): every frame of a WebGL canvas
+// resolves its antialiased buffer and composites all of it again, so its cost follows its area, and in software GL
+// (SwiftShader, a machine without a GPU) that is the main thread's cost of a drag too: the GPU process takes both
+// cores. The box is the union of the visible stages whole, so it keeps its size while the page scrolls (a figure's
+// stage does not change size) and only moves (a transform, no layout); past the viewport's size it is the viewport.
 import { WebGLRenderer, type Camera, type Scene } from 'three';
 
 export interface RenderView {
@@ -20,9 +26,13 @@ class SharedRenderer {
   private readonly restoreWaiters = new Set<() => void>();
   private raf = 0;
   private isLost = false;
-  private width = 0;
-  private height = 0;
-  private pixelRatio = 0;
+  /** The drawing buffer's size in device pixels and the canvas's place in the viewport (CSS px). */
+  private bufferWidth = 0;
+  private bufferHeight = 0;
+  private left = NaN;
+  private top = NaN;
+  private cssWidth = 0;
+  private cssHeight = 0;
   private drewLastFrame = false;
   private readonly visible: RenderView[] = [];
   private readonly rects: DOMRect[] = [];
@@ -37,8 +47,8 @@ class SharedRenderer {
     s.position = 'fixed';
     s.left = '0';
     s.top = '0';
-    s.width = '100%';
-    s.height = '100%';
+    s.width = '0';
+    s.height = '0';
     s.pointerEvents = 'none';
     s.zIndex = '1';
     s.display = 'block';
@@ -56,6 +66,7 @@ class SharedRenderer {
     } catch {
       // a browser without User Timing Level 3: nothing to record
     }
+    this.gl.setPixelRatio(1); // sizes and rectangles are given in device pixels (canvasBox)
     this.gl.setClearColor(0x000000, 0);
     this.gl.autoClear = false;
     document.body.append(canvas);
@@ -94,44 +105,65 @@ class SharedRenderer {
     this.raf = 0;
     if (this.isLost) return;
     const gl = this.gl;
-    const w = this.canvas.clientWidth;
-    const h = this.canvas.clientHeight;
+    const root = document.documentElement;
+    const vw = root.clientWidth;
+    const vh = root.clientHeight;
     const pr = Math.min(window.devicePixelRatio || 1, 2);
-    if (w !== this.width || h !== this.height || pr !== this.pixelRatio) {
-      this.width = w;
-      this.height = h;
-      this.pixelRatio = pr;
-      gl.setPixelRatio(pr);
-      gl.setSize(w, h, false);
-    }
-    // The drawing buffer is not preserved (the browser clears it after each composite), so every visible view is
-    // drawn every frame; each view clears only its own scissor rectangle (a full-canvas clear is wasted work).
     // Read every rectangle before any view writes to the DOM (labels, handles): one style/layout pass, not one per view.
     let n = 0;
     for (const view of this.views) {
       const r = view.stage.getBoundingClientRect();
-      if (r.width < 1 || r.height < 1 || r.bottom <= 0 || r.top >= h || r.right <= 0 || r.left >= w) continue;
+      if (r.width < 1 || r.height < 1 || r.bottom <= 0 || r.top >= vh || r.right <= 0 || r.left >= vw) continue;
       this.visible[n] = view;
       this.rects[n++] = r;
     }
-    gl.setScissorTest(true);
-    for (let i = 0; i < n; i++) {
-      const view = this.visible[i]!, r = this.rects[i]!;
-      const bottom = h - r.bottom;
-      gl.setViewport(r.left, bottom, r.width, r.height);
-      gl.setScissor(r.left, bottom, r.width, r.height);
-      view.beforeRender(r.width, r.height);
+    if (n) {
+      const box = canvasBox(this.rects, n, vw, vh, pr);
+      this.place(box, pr);
+      // The drawing buffer is not preserved (the browser clears it after each composite), so every visible view is
+      // drawn every frame; each view clears only its own scissor rectangle (a full-canvas clear is wasted work).
+      gl.setScissorTest(true);
+      for (let i = 0; i < n; i++) {
+        const view = this.visible[i]!, r = this.rects[i]!;
+        const x = (r.left - box.left) * pr;
+        const y = (box.top + box.height - r.bottom) * pr;
+        gl.setViewport(x, y, r.width * pr, r.height * pr);
+        gl.setScissor(x, y, r.width * pr, r.height * pr);
+        view.beforeRender(r.width, r.height);
+        gl.clear(true, true, false);
+        gl.render(view.scene, view.camera);
+      }
+      gl.setScissorTest(false);
+    } else if (this.drewLastFrame) {
+      // A frame that draws nothing leaves the last image on screen: present an empty one once (figures scrolled away).
       gl.clear(true, true, false);
-      gl.render(view.scene, view.camera);
     }
-    const drew = n;
+    this.drewLastFrame = n > 0;
     this.visible.length = this.rects.length = 0;
-    gl.setScissorTest(false);
-    // A frame that draws nothing leaves the last image on screen: present an empty one once (figures scrolled away).
-    if (!drew && this.drewLastFrame) gl.clear(true, true, false);
-    this.drewLastFrame = drew > 0;
     this.frames++;
   };
+
+  /** Sizes the drawing buffer and moves the canvas to `box`, writing only what changed. */
+  private place(box: CanvasBox, pr: number): void {
+    const bw = Math.round(box.width * pr), bh = Math.round(box.height * pr);
+    if (bw !== this.bufferWidth || bh !== this.bufferHeight) {
+      this.bufferWidth = bw;
+      this.bufferHeight = bh;
+      this.gl.setSize(bw, bh, false);
+    }
+    const s = this.canvas.style;
+    if (box.width !== this.cssWidth || box.height !== this.cssHeight) {
+      this.cssWidth = box.width;
+      this.cssHeight = box.height;
+      s.width = `${box.width}px`;
+      s.height = `${box.height}px`;
+    }
+    if (box.left !== this.left || box.top !== this.top) {
+      this.left = box.left;
+      this.top = box.top;
+      s.transform = `translate(${box.left}px, ${box.top}px)`;
+    }
+  }
 
   private readonly onLost = (event: Event): void => {
     event.preventDefault(); // tells the browser we will handle restoration (three does this too)
@@ -143,12 +175,36 @@ class SharedRenderer {
 
   private readonly onRestored = (): void => {
     this.isLost = false;
-    this.width = this.height = 0; // force setSize
+    this.bufferWidth = this.bufferHeight = 0; // force setSize
     const waiters = [...this.restoreWaiters];
     this.restoreWaiters.clear();
     for (const cb of waiters) cb();
     this.request();
   };
+}
+
+export interface CanvasBox { left: number; top: number; width: number; height: number }
+
+/**
+ * Where the shared canvas goes for the first `n` of `rects` (the visible stages, in viewport CSS px): their union,
+ * whole, its corner on the device-pixel grid (`pr` device pixels per CSS px) and its size one device pixel over the
+ * union's, rounded up. The size depends on the union's size only, so it stays the same while the page scrolls, by
+ * any amount, fractions of a pixel included (a new size reallocates the drawing buffers). When that box is wider or
+ * taller than the viewport (`vw` × `vh`), or there is no rectangle, the box is the viewport.
+ */
+export function canvasBox(rects: readonly { left: number; top: number; right: number; bottom: number }[], n: number,
+  vw: number, vh: number, pr: number): CanvasBox {
+  let l = Infinity, t = Infinity, r = -Infinity, b = -Infinity;
+  for (let i = 0; i < n; i++) {
+    const q = rects[i]!;
+    l = Math.min(l, q.left);
+    t = Math.min(t, q.top);
+    r = Math.max(r, q.right);
+    b = Math.max(b, q.bottom);
+  }
+  const width = (Math.ceil((r - l) * pr) + 1) / pr, height = (Math.ceil((b - t) * pr) + 1) / pr;
+  if (!(n > 0) || width > vw || height > vh) return { left: 0, top: 0, width: vw, height: vh };
+  return { left: Math.floor(l * pr) / pr, top: Math.floor(t * pr) / pr, width, height };
 }
 
 let shared: SharedRenderer | null = null;
