@@ -90,7 +90,7 @@ describe.each(WIDTHS)('at %i px', (width) => {
     await context.close();
   });
 
-  it('the paint-layer rules (KaTeX boxes static, struts unclipped, the MathML copies in the flow, section blocks relative) move nothing: every element has the same box without them', async () => {
+  it('the paint-layer rules (KaTeX boxes static, struts unclipped, the MathML copies in the flow, section blocks and the sections relative) move nothing: every element has the same box without them', async () => {
     const { page, context } = await open(width);
     const result = await page.evaluate(async () => {
       await document.fonts.ready;
@@ -103,15 +103,19 @@ describe.each(WIDTHS)('at %i px', (width) => {
         [...document.querySelectorAll(':not(.katex-display) > .katex, :not(.katex-display) > .katex > .katex-mathml')].filter((el) => getComputedStyle(el).position !== 'static').length;
       const positionedOurs = layers();
       const blocks = () => [...document.querySelectorAll('.chapter section > :not(.equation)')].filter((el) => getComputedStyle(el).position === 'relative').length;
+      const sections = () => [...document.querySelectorAll('.chapter > section')].filter((el) => getComputedStyle(el).position === 'relative').length;
+      const sectionsOurs = sections();
       const blocksOurs = blocks();
       const original = document.createElement('style'); // KaTeX's own rules, and the blocks' static position back
       original.textContent = '.katex .katex-base, .katex .vlist { position: relative !important; } .katex .vlist > span > .pstrut { overflow: hidden !important; } ' +
-        ':where(.chapter section > :not(.equation)) { position: static; } .katex { position: relative !important; } ' +
+        ':where(.chapter section > :not(.equation), .chapter > section) { position: static; } .katex { position: relative !important; } ' +
         '.katex .katex-mathml { position: absolute !important; display: inline !important; margin: 0 !important; clip-path: inset(50%) !important; color: inherit !important; }';
       document.head.append(original);
       const theirs = boxes();
       const positionedTheirs = layers();
       const blocksTheirs = blocks();
+      const sectionsTheirs = sections();
+      const sectionCount = document.querySelectorAll('.chapter > section').length;
       original.remove();
       // The hidden MathML copies themselves are 1 px boxes either way (in the flow here, out of it in KaTeX's rules).
       const hidden = (el: Element) => el.closest('.katex-mathml') !== null;
@@ -127,12 +131,15 @@ describe.each(WIDTHS)('at %i px', (width) => {
           Math.abs(w - w2) <= 0.5 * em && [...el.querySelectorAll('*')].every((d) => hidden(d) || same(index.get(d)!));
       };
       const moved = all.flatMap((el, i) => (!hidden(el) && !same(i) && !onlyTrailingSpace(el, i) ? [`${el.tagName.toLowerCase()}.${el.className} “${(el.textContent ?? '').slice(0, 40)}”`] : []));
-      return { elements: all.length, moved: moved.slice(0, 5), movedCount: moved.length, positionedOurs, positionedTheirs, blocksOurs, blocksTheirs };
+      return { elements: all.length, moved: moved.slice(0, 5), movedCount: moved.length, positionedOurs, positionedTheirs, blocksOurs, blocksTheirs, sectionsOurs, sectionsTheirs, sectionCount };
     });
     await context.close();
     expect(result.elements).toBeGreaterThan(30_000);
     expect(result.blocksOurs, 'section blocks made relative').toBeGreaterThan(100);
     expect(result.blocksTheirs, 'with the rule undone, only blocks positioned by their own rules').toBeLessThan(result.blocksOurs / 4);
+    expect(result.sectionCount).toBeGreaterThanOrEqual(6);
+    expect(result.sectionsOurs, 'every top-level section relative').toBe(result.sectionCount);
+    expect(result.sectionsTheirs, 'with the rule undone, none').toBe(0);
     expect(result.positionedOurs, 'our rule applies').toBe(0);
     expect(result.positionedTheirs, 'KaTeX positions or clips them itself').toBeGreaterThan(3_000);
     expect(result.moved, `${result.movedCount} elements moved`).toEqual([]);
