@@ -113,6 +113,10 @@ export class Label {
   readonly el: HTMLElement;
   readonly world = new Vector3();
   visible = true;
+  /** Its size in CSS px, measured when it is shown with a text not measured yet (0 until then). */
+  width = 0;
+  height = 0;
+  private measuredText: string | null = null;
   private lastX = NaN;
   private lastY = NaN;
   private shownState = true;
@@ -123,6 +127,17 @@ export class Label {
 
   setLit(lit: boolean): void {
     this.el.classList.toggle('lit', lit);
+  }
+
+  /** Reads its size if it is shown and its text is new (some figures rewrite a label's text); call it before the
+   * frame writes to the DOM. */
+  measure(): void {
+    if (this.el.hidden) return;
+    const text = this.el.textContent;
+    if (text === this.measuredText) return;
+    this.measuredText = text;
+    this.width = this.el.offsetWidth;
+    this.height = this.el.offsetHeight;
   }
 
   /** Called by the framework each frame. */

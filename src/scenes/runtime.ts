@@ -6,6 +6,7 @@ import type { AnyState, Vec3Value } from '../embed/schema.ts';
 import { PALETTES, type ThemeName } from '../embed/palette.ts';
 import { unitize } from '../math/index.ts';
 import { Kit } from './kit.ts';
+import { separateLabels, type LabelBox } from './label-layout.ts';
 import { getSharedRenderer, type RenderView } from './renderer.ts';
 
 /** What the element gives the scene (the element itself never imports three). */
@@ -125,11 +126,23 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     return inFront;
   };
 
+  // The labels' boxes on the screen, kept apart (separateLabels); made once, rewritten each frame.
+  const boxes: LabelBox[] = [];
+  const fronts: boolean[] = [];
   const syncOverlay = (w: number, h: number) => {
-    for (const l of kit.labels) {
-      const front = project(l.world, _v1, w, h);
-      l.place(_v1.x, _v1.y, front);
+    const labels = kit.labels;
+    for (const l of labels) l.measure(); // reads first: then this frame's writes below force no style pass
+    for (let i = 0; i < labels.length; i++) {
+      const l = labels[i]!;
+      const b = (boxes[i] ??= { x: 0, y: 0, w: 0, h: 0 });
+      fronts[i] = project(l.world, _v1, w, h);
+      b.x = _v1.x;
+      b.y = _v1.y;
+      b.w = l.visible && fronts[i] ? l.width : 0;
+      b.h = l.height;
     }
+    separateLabels(boxes, labels.length);
+    for (let i = 0; i < labels.length; i++) labels[i]!.place(boxes[i]!.x, boxes[i]!.y, fronts[i]!);
     for (const hd of handles) {
       project(hd.world, _v1, w, h);
       if (Math.abs(_v1.x - hd.lastX) < 0.25 && Math.abs(_v1.y - hd.lastY) < 0.25) continue;

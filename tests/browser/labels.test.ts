@@ -1,0 +1,70 @@
+// The figures' labels never cover one another (src/scenes/label-layout.ts): in every figure at 360 and 760 px, and
+// in the flagship at 320 px through a sweep of axes. Before the rule, the flagship's u and θ overlapped at 320 px.
+import type { Page } from 'playwright-core';
+import { describe, expect, inject, it } from 'vitest';
+import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
+import { openPage } from './harness.ts';
+import { twoFrames } from './drag-cost.ts';
+import { useBrowser } from './use-browser.ts';
+
+interface Fig extends HTMLElement { status: string; built: boolean; setState(p: unknown): boolean }
+
+/** Pairs of shown labels whose boxes overlap (by more than half a pixel), as 'a/b'. */
+const overlaps = (page: Page, sel: string) => page.evaluate((s) => {
+  const shown = [...document.querySelector(s)!.shadowRoot!.querySelectorAll<HTMLElement>('.label')].filter((l) => !l.hidden);
+  const boxes = shown.map((l) => ({ t: l.textContent, r: l.getBoundingClientRect() }));
+  const out: string[] = [];
+  for (let i = 0; i < boxes.length; i++) {
+    for (let j = 0; j < i; j++) {
+      const a = boxes[i]!.r, b = boxes[j]!.r;
+      if (a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5) out.push(`${boxes[j]!.t}/${boxes[i]!.t}`);
+    }
+  }
+  return { shown: boxes.length, out };
+}, sel);
+
+describe('labels', () => {
+  const browser = useBrowser();
+
+  it('no two labels of a figure overlap, in every figure at 760 and 360 px', async () => {
+    for (const width of [760, 360]) {
+      const w = await openPage(browser(), 'about:blank', { viewport: { width, height: 1100 } });
+      try {
+        let shownAll = 0;
+        for (const name of FIGURE_NAMES) {
+          await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
+          await w.page.waitForFunction(() => { const f = document.querySelector('tg-figure') as Fig | null; return f?.status === 'live' || (f?.status === 'still' && !f.built); }, null, { timeout: 30_000 });
+          await twoFrames(w.page);
+          const r = await overlaps(w.page, 'tg-figure');
+          shownAll += r.shown;
+          expect(r.out, `${name} at ${width} px`).toEqual([]);
+        }
+        expect(shownAll, 'labels were shown').toBeGreaterThan(40);
+        expect(w.problems).toEqual([]);
+      } finally {
+        await w.close();
+      }
+    }
+  });
+
+  it('the flagship at 320 px keeps its labels apart through a sweep of axes and angles', async () => {
+    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 320, height: 900 } });
+    try {
+      await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+      await twoFrames(w.page);
+      expect((await overlaps(w.page, 'tg-figure')).out, 'the default state (u and θ overlapped before)').toEqual([]);
+      const found: string[] = [];
+      for (let k = 0; k < 24; k++) {
+        const a = (k / 24) * 2 * Math.PI, e = 0.9 * Math.sin(3 * a);
+        const axis = [Math.cos(e) * Math.cos(a), Math.sin(e), Math.cos(e) * Math.sin(a)];
+        await w.page.evaluate(([axis, angle]) => (document.querySelector('tg-figure') as Fig).setState({ axis, angle }), [axis, (k % 5) * 0.7 - 1.4] as const);
+        await twoFrames(w.page);
+        for (const o of (await overlaps(w.page, 'tg-figure')).out) found.push(`${o} at axis ${axis.map((x) => x.toFixed(2)).join(', ')}`);
+      }
+      expect(found).toEqual([]);
+      expect(w.problems).toEqual([]);
+    } finally {
+      await w.close();
+    }
+  });
+});
