@@ -39,6 +39,9 @@ interface HandleRuntime {
   el: HTMLElement;
   knob: Mesh;
   world: Vector3;
+  /** Where it is on the stage this frame (CSS px), and where it was last written. */
+  x: number;
+  y: number;
   lastX: number;
   lastY: number;
 }
@@ -103,9 +106,12 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     el.setAttribute('aria-roledescription', 'draggable handle');
     el.setAttribute('aria-label', `${spec.label}: drag it, or use the arrow keys to turn it (Shift for fine steps)${spec.kind === 'free' ? ', Page Up and Page Down to lengthen and shorten it' : ''}`);
     host.overlay.append(el);
+    // Its ring comes and goes with focus: the labels then move off it or back (syncOverlay).
+    el.addEventListener('focus', () => requestRender());
+    el.addEventListener('blur', () => requestRender());
     const knob = kit.dot('accent', 0.05);
     fs.scene.add(knob);
-    return { spec, el, knob, world: new Vector3(), lastX: NaN, lastY: NaN };
+    return { spec, el, knob, world: new Vector3(), x: 0, y: 0, lastX: NaN, lastY: NaN };
   });
 
   const handleWorld = (h: HandleRuntime, state: AnyState) => {
@@ -126,29 +132,44 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     return inFront;
   };
 
-  // The labels' boxes on the screen, kept apart (separateLabels); made once, rewritten each frame.
+  // The labels' boxes on the screen, kept apart (separateLabels); made once, rewritten each frame. The ring drawn
+  // round a focused or dragged handle (.handle::after in src/embed/styles.ts, 32 px across) comes first, so the
+  // labels keep off it too: the axis's own label sits that close to its tip.
+  const RING = 32;
   const boxes: LabelBox[] = [];
   const fronts: boolean[] = [];
+  const box = (i: number) => (boxes[i] ??= { x: 0, y: 0, w: 0, h: 0 });
   const syncOverlay = (w: number, h: number) => {
     const labels = kit.labels;
     for (const l of labels) l.measure(); // reads first: then this frame's writes below force no style pass
+    let k = 0;
+    for (const hd of handles) {
+      project(hd.world, _v1, w, h);
+      hd.x = _v1.x;
+      hd.y = _v1.y;
+      if (hd.el.classList.contains('dragging') || hd.el.matches(':focus-visible')) {
+        const b = box(k++);
+        b.x = hd.x;
+        b.y = hd.y;
+        b.w = b.h = RING;
+      }
+    }
     for (let i = 0; i < labels.length; i++) {
       const l = labels[i]!;
-      const b = (boxes[i] ??= { x: 0, y: 0, w: 0, h: 0 });
+      const b = box(k + i);
       fronts[i] = project(l.world, _v1, w, h);
       b.x = _v1.x;
       b.y = _v1.y;
       b.w = l.visible && fronts[i] ? l.width : 0;
       b.h = l.height;
     }
-    separateLabels(boxes, labels.length);
-    for (let i = 0; i < labels.length; i++) labels[i]!.place(boxes[i]!.x, boxes[i]!.y, fronts[i]!);
+    separateLabels(boxes, k + labels.length);
+    for (let i = 0; i < labels.length; i++) labels[i]!.place(boxes[k + i]!.x, boxes[k + i]!.y, fronts[i]!);
     for (const hd of handles) {
-      project(hd.world, _v1, w, h);
-      if (Math.abs(_v1.x - hd.lastX) < 0.25 && Math.abs(_v1.y - hd.lastY) < 0.25) continue;
-      hd.lastX = _v1.x;
-      hd.lastY = _v1.y;
-      hd.el.style.transform = `translate(${_v1.x.toFixed(1)}px, ${_v1.y.toFixed(1)}px)`;
+      if (Math.abs(hd.x - hd.lastX) < 0.25 && Math.abs(hd.y - hd.lastY) < 0.25) continue;
+      hd.lastX = hd.x;
+      hd.lastY = hd.y;
+      hd.el.style.transform = `translate(${hd.x.toFixed(1)}px, ${hd.y.toFixed(1)}px)`;
     }
   };
 

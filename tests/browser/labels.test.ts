@@ -67,4 +67,44 @@ describe('labels', () => {
       await w.close();
     }
   });
+  it('a focused handle’s ring keeps the labels off it (without the focus they lie where it goes, for some axes)', async () => {
+    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 320, height: 900 } });
+    try {
+      const { page } = w;
+      await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+      const ringHits = () => page.evaluate(() => {
+        const root = document.querySelector('tg-figure')!.shadowRoot!;
+        const hd = root.querySelector('.handle')!.getBoundingClientRect();
+        const cx = hd.left + hd.width / 2, cy = hd.top + hd.height / 2; // the ring: 32 px across, centred on the handle
+        return [...root.querySelectorAll<HTMLElement>('.label')].filter((l) => !l.hidden).flatMap((l) => {
+          const r = l.getBoundingClientRect();
+          return r.left < cx + 16 - 0.5 && cx - 16 < r.right - 0.5 && r.top < cy + 16 - 0.5 && cy - 16 < r.bottom - 0.5 ? [l.textContent] : [];
+        });
+      });
+      const focused = () => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.activeElement?.classList.contains('handle') ?? false);
+      // Tab to the handle (the keyboard's way: its ring shows)
+      for (let i = 0; i < 12 && !(await focused()); i++) await page.keyboard.press('Tab');
+      expect(await focused(), 'Tab reaches the handle').toBe(true);
+      let tried = 0;
+      for (let k = 0; k < 36; k++) {
+        const a = (k / 36) * 2 * Math.PI, e = 0.2 + 0.6 * Math.sin(2 * a);
+        const axis = [Math.cos(e) * Math.cos(a), Math.sin(e), Math.cos(e) * Math.sin(a)];
+        expect(await focused(), 'the handle has the focus').toBe(true);
+        await page.evaluate((v) => (document.querySelector('tg-figure') as Fig).setState({ axis: v }), axis);
+        await twoFrames(page);
+        expect(await ringHits(), `labels on the focused ring at axis ${axis.map((x) => x.toFixed(2)).join(', ')}`).toEqual([]);
+        // without focus, is a label on the ring's place? then that axis showed the rule at work
+        await page.evaluate(() => (document.querySelector('tg-figure')!.shadowRoot!.activeElement as HTMLElement).blur());
+        await twoFrames(page);
+        if ((await ringHits()).length) tried++;
+        await page.keyboard.press('Tab'); // back to the handle from wherever blur left focus
+        for (let i = 0; i < 12 && !(await focused()); i++) await page.keyboard.press('Shift+Tab');
+        await twoFrames(page);
+      }
+      expect(tried, 'axes where, unfocused, a label lay where the ring goes').toBeGreaterThan(0);
+      expect(w.problems).toEqual([]);
+    } finally {
+      await w.close();
+    }
+  });
 });
