@@ -1,5 +1,6 @@
 // The figures' labels never cover one another (src/scenes/label-layout.ts): in every figure at 360 and 760 px, and
-// in the flagship at 320 px through a sweep of axes. Before the rule, the flagship's u and θ overlapped at 320 px.
+// in the flagship at 320 px through a sweep of axes; nor the ring round a focused handle. Before the rule, the
+// flagship's u and θ overlapped at 320 px, and its label v lay under the ring when the handle had the focus.
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
@@ -67,6 +68,7 @@ describe('labels', () => {
       await w.close();
     }
   });
+
   it('a focused handle’s ring keeps the labels off it (without the focus they lie where it goes, for some axes)', async () => {
     const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 320, height: 900 } });
     try {
