@@ -4,7 +4,7 @@
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
-import { openPage } from './harness.ts';
+import { openPage, type WatchedPage } from './harness.ts';
 import { twoFrames } from './drag-cost.ts';
 import { useBrowser } from './use-browser.ts';
 
@@ -24,8 +24,19 @@ const overlaps = (page: Page, sel: string) => page.evaluate((s) => {
   return { shown: boxes.length, out };
 }, sel);
 
+/** A unit axis at azimuth a and elevation e (radians) about y. */
+const axisAt = (a: number, e: number) => [Math.cos(e) * Math.cos(a), Math.sin(e), Math.cos(e) * Math.sin(a)];
+const setFigureState = (page: Page, partial: Record<string, unknown>) => page.evaluate((p) => (document.querySelector('tg-figure') as Fig).setState(p), partial);
+
 describe('labels', () => {
   const browser = useBrowser();
+
+  /** The flagship alone (the embed page) at 320 px, live. */
+  const openFlagship = async (): Promise<WatchedPage> => {
+    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 320, height: 900 } });
+    await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+    return w;
+  };
 
   it('no two labels of a figure overlap, in every figure at 760 and 360 px', async () => {
     for (const width of [760, 360]) {
@@ -49,16 +60,15 @@ describe('labels', () => {
   });
 
   it('the flagship at 320 px keeps its labels apart through a sweep of axes and angles', async () => {
-    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 320, height: 900 } });
+    const w = await openFlagship();
     try {
-      await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
       await twoFrames(w.page);
       expect((await overlaps(w.page, 'tg-figure')).out, 'the default state (u and θ overlapped before)').toEqual([]);
       const found: string[] = [];
       for (let k = 0; k < 24; k++) {
-        const a = (k / 24) * 2 * Math.PI, e = 0.9 * Math.sin(3 * a);
-        const axis = [Math.cos(e) * Math.cos(a), Math.sin(e), Math.cos(e) * Math.sin(a)];
-        await w.page.evaluate(([axis, angle]) => (document.querySelector('tg-figure') as Fig).setState({ axis, angle }), [axis, (k % 5) * 0.7 - 1.4] as const);
+        const a = (k / 24) * 2 * Math.PI;
+        const axis = axisAt(a, 0.9 * Math.sin(3 * a));
+        await setFigureState(w.page, { axis, angle: (k % 5) * 0.7 - 1.4 });
         await twoFrames(w.page);
         for (const o of (await overlaps(w.page, 'tg-figure')).out) found.push(`${o} at axis ${axis.map((x) => x.toFixed(2)).join(', ')}`);
       }
@@ -70,10 +80,9 @@ describe('labels', () => {
   });
 
   it('a focused handle’s ring keeps the labels off it (without the focus they lie where it goes, for some axes)', async () => {
-    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 320, height: 900 } });
+    const w = await openFlagship();
     try {
       const { page } = w;
-      await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
       const ringHits = () => page.evaluate(() => {
         const root = document.querySelector('tg-figure')!.shadowRoot!;
         const hd = root.querySelector('.handle')!.getBoundingClientRect();
@@ -89,10 +98,10 @@ describe('labels', () => {
       expect(await focused(), 'Tab reaches the handle').toBe(true);
       let tried = 0;
       for (let k = 0; k < 36; k++) {
-        const a = (k / 36) * 2 * Math.PI, e = 0.2 + 0.6 * Math.sin(2 * a);
-        const axis = [Math.cos(e) * Math.cos(a), Math.sin(e), Math.cos(e) * Math.sin(a)];
+        const a = (k / 36) * 2 * Math.PI;
+        const axis = axisAt(a, 0.2 + 0.6 * Math.sin(2 * a));
         expect(await focused(), 'the handle has the focus').toBe(true);
-        await page.evaluate((v) => (document.querySelector('tg-figure') as Fig).setState({ axis: v }), axis);
+        await setFigureState(page, { axis });
         await twoFrames(page);
         expect(await ringHits(), `labels on the focused ring at axis ${axis.map((x) => x.toFixed(2)).join(', ')}`).toEqual([]);
         // without focus, is a label on the ring's place? then that axis showed the rule at work
