@@ -96,8 +96,10 @@ describe('(6.21) a × b = −b × a', () => {
 describe('(6.22) (a × b) · a = (a × b) · b = 0', () => {
   it('(6.22) holds exactly on integers (property)', () => {
     fc.assert(fc.property(ints(10), ints(10), (a, b) => {
-      expect(dot(cross(a, b), a)).toBe(0);
-      expect(dot(cross(a, b), b)).toBe(0);
+      // exactly zero, of either sign: for a = [−1, 0, −1], b = [−1, 0, −2], a × b = [0, −1, 0] and the dot product
+      // adds (−1)·0 + 0·(−1) + (−1)·0 = −0 + −0 + −0, which is −0
+      expect(Math.abs(dot(cross(a, b), a))).toBe(0);
+      expect(Math.abs(dot(cross(a, b), b))).toBe(0);
     }), { numRuns: 1000 });
   });
   it('(6.22) holds to rounding on reals (property)', () => {
