@@ -198,6 +198,18 @@ export function fmt(x: number, digits = 2): string {
   return s.startsWith('-') ? `−${s.slice(1)}` : s;
 }
 
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+
+/** A small number as a reader wants it: "0", "0.25", or "2.2 × 10⁻¹⁶" below 0.005 (two significant digits, so a
+ * rounding error shows as what it is). toExponential does the rounding: 9.96 × 10⁻¹¹ is "1.0 × 10⁻¹⁰", not "10.0 × 10⁻¹¹". */
+export function fmtSmall(x: number): string {
+  if (x === 0) return '0';
+  if (!Number.isFinite(x) || Math.abs(x) >= 5e-3) return fmt(x);
+  const [mantissa, exponent] = Math.abs(x).toExponential(1).split('e') as [string, string];
+  const power = [...exponent.slice(1)].map((c) => SUPERSCRIPT[Number(c)]).join('');
+  return `${x < 0 ? '−' : ''}${mantissa} × 10⁻${power}`;
+}
+
 /** Degrees text for an angle in radians: "60°". */
 export function fmtDeg(rad: number, digits = 0): string {
   return `${fmt((rad * 180) / Math.PI, digits)}°`;

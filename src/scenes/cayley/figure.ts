@@ -21,7 +21,7 @@ import {
   type Vec3,
 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { check, fmt, h, liveMark, liveText, slider } from '../../embed/dom.ts';
+import { check, fmt, fmtSmall, h, liveMark, liveText, slider } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { tube } from '../axis-rotations/tube.ts';
 import { schema } from './state.ts';
@@ -75,14 +75,6 @@ const toLen = (p: number) => LEN_MAX * (p / 1000) ** 2;
 const toPos = (len: number) => Math.round(1000 * Math.sqrt(Math.min(len, LEN_MAX) / LEN_MAX));
 
 const fmtVec = (v: ArrayLike<number>) => `(${fmt(v[0])}, ${fmt(v[1])}, ${fmt(v[2])})`;
-const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
-/** A small non-negative number: "0", "0.25", or "2.2 × 10⁻¹⁶". */
-function fmtSmall(x: number): string {
-  if (x === 0) return '0';
-  if (x >= 5e-3) return fmt(x);
-  const e = Math.floor(Math.log10(x));
-  return `${(x / 10 ** e).toFixed(1)} × 10⁻${[...String(-e)].map((c) => SUP[Number(c)]).join('')}`;
-}
 const fmtAngle = (rad: number) => `${fmt(rad / DEG, 2)}°`;
 /** I + s M for a 3×3 M (s = −1: I − M). */
 const plusI = (M: Mat3, s: number): Mat3 => [1 + s * M[0], s * M[1], s * M[2], s * M[3], 1 + s * M[4], s * M[5], s * M[6], s * M[7], 1 + s * M[8]];

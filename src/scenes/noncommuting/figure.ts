@@ -2,7 +2,7 @@
 // the same two turns in the other order; the tip of x traces each route. About x and y they part; about z they agree.
 import { maxAbsDiff, multiply, rotationX, rotationY, rotationZ, scale, transform, translation, type Mat4, type Vec3 } from '../../math/index.ts';
 import { defineFigure } from '../contract.ts';
-import { check, degreeSlider, fmt, fmtDeg, h, liveMark, liveText, segmented } from '../../embed/dom.ts';
+import { check, degreeSlider, fmt, fmtDeg, fmtSmall, h, liveMark, liveText, segmented } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import type { Label } from '../kit.ts';
 import { schema } from './state.ts';
@@ -55,14 +55,6 @@ const F_AT: Vec3 = [0.1, 0.1, 0];
 const F_SIZE = 0.75;
 
 const fmtVec = (v: ArrayLike<number>) => `(${fmt(v[0])}, ${fmt(v[1])}, ${fmt(v[2])})`;
-const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
-/** A small non-negative number: "0", "0.25", or "2.2 × 10⁻¹⁶". */
-function fmtSmall(x: number): string {
-  if (x === 0) return '0';
-  if (x >= 5e-3) return fmt(x);
-  const e = Math.floor(Math.log10(x));
-  return `${(x / 10 ** e).toFixed(1)} × 10⁻${[...String(-e)].map((c) => SUP[Number(c)]).join('')}`;
-}
 
 /** One side's product and the route of x's tip under its first, then its second turn. */
 function side(first: (a: number) => Mat4, a1: number, second: (a: number) => Mat4, a2: number): Side {
