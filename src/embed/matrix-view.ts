@@ -9,8 +9,11 @@ export interface MatrixViewOptions {
   rows: number;
   cols: number;
   digits?: number;
-  /** Cell width in em of the matrix font (default: the theme's, 3.3 wide / 3 narrow): wide enough for "−0.00". */
+  /** Cell width in em of the matrix font (default: the theme's, 3.3 wide / 3 narrow). A cell is wider than this when
+   * the font needs it for `widest`. */
   cellWidth?: number;
+  /** The widest number the matrix can show, e.g. "−100.00" (default: "−0.00" with `digits` decimals). */
+  widest?: string;
   /** Column heads shown under the matrix (e.g. ['t', 'u', 'v', '']), and the key each column lights. */
   colKeys?: readonly (string | null)[];
   /** Text under each column (default: its key), e.g. ['y × v'] for the key 'yxv'. */
@@ -18,6 +21,14 @@ export interface MatrixViewOptions {
   rowKeys?: readonly (string | null)[];
   /** Called with a key when the pointer enters a keyed column/row, with null when it leaves. */
   onHover?: (key: string | null) => void;
+}
+
+/** How wide `text` is in widths of "0" (CSS ch), erring wide: a digit is one, the minus sign 1.35 (DejaVu Sans draws
+ * it 1.32 times as wide as "0"; Arial, Roboto and Segoe UI about 1), a point 0.5, anything else 1.2. */
+export function cellChars(text: string): number {
+  let n = 0;
+  for (const c of text) n += c >= '0' && c <= '9' ? 1 : c === '−' || c === '-' ? 1.35 : c === '.' ? 0.5 : 1.2;
+  return Math.round(n * 100) / 100;
 }
 
 export class MatrixView {
@@ -57,13 +68,17 @@ export class MatrixView {
     // contained box it re-lays out grows with the page (about 0.35 ms each on the chapter page; 48 cells: 11–19 ms).
     const grid = h('span', { class: 'matrix' }, table);
     grid.style.setProperty('--rows', String(opts.rows));
-    grid.style.setProperty('--cols', String(opts.cols));
-    if (opts.cellWidth) grid.style.setProperty('--cell-w', `${opts.cellWidth}em`);
+    const sizeCells = (el: HTMLElement) => {
+      el.style.setProperty('--cols', String(opts.cols));
+      el.style.setProperty('--cell-ch', String(cellChars(opts.widest ?? `−${(0).toFixed(this.digits)}`)));
+      if (opts.cellWidth) el.style.setProperty('--cell-w', `${opts.cellWidth}em`);
+    };
+    sizeCells(grid);
     const bracket = h('span', { class: 'bracket' }, grid);
     const stack = h('span', { class: 'matrix-stack' }, bracket);
     if (opts.colKeys?.some((k) => k)) {
       const heads = h('span', { class: 'matrix-heads', 'aria-hidden': 'true' });
-      if (opts.cellWidth) heads.style.setProperty('--cell-w', `${opts.cellWidth}em`);
+      sizeCells(heads);
       for (let c = 0; c < opts.cols; c++) {
         const k = opts.colKeys[c];
         const text = opts.colHeads?.[c] ?? k;

@@ -75,16 +75,20 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .bracket::before, .bracket::after { content: ""; position: absolute; top: 0; bottom: 0; width: 5px; border: 1.5px solid var(--fg); }
 .bracket::before { left: 0; border-right: 0; }
 .bracket::after { right: 0; border-left: 0; }
-.matrix { display: block; font-size: 0.82em; line-height: 1.3; width: calc(var(--cols) * var(--cell-w, 3.3em)); height: calc(var(--rows) * 1.3em);
+/* A cell is --cell-w wide (the figure's look), or wider when the font needs it: --cell-ch is the widest number the
+   matrix shows counted in widths of "0" (ch), the minus sign as 1.35 (DejaVu Sans, Linux's usual sans, draws "−" 1.32
+   times as wide as "0"), plus the padding either side, so no number runs into its neighbour whatever the font. */
+.matrix, .matrix-heads { --cell: max(var(--cell-w, 3.3em), calc(var(--cell-ch, 4.85) * 1ch + 2 * var(--cell-pad, 0.25em))); }
+.matrix { display: block; font-size: 0.82em; line-height: 1.3; font-variant-numeric: tabular-nums; width: calc(var(--cols) * var(--cell)); height: calc(var(--rows) * 1.3em);
   contain: strict; }
-.matrix > table { border-collapse: collapse; table-layout: fixed; }
+.matrix > table { width: 100%; border-collapse: collapse; table-layout: fixed; } /* equal columns of --cell each */
 .matrix td { padding: 0; border-radius: 2px; }
-.matrix .num { display: block; width: var(--cell-w, 3.3em); height: 1.3em; padding: 0 0.25em; text-align: end; white-space: nowrap; overflow: hidden; }
+.matrix .num { display: block; height: 1.3em; padding: 0 var(--cell-pad, 0.25em); text-align: end; white-space: nowrap; overflow: hidden; }
 .fixed { display: inline-block; height: 1.35em; line-height: 1.35; white-space: nowrap; contain: strict; overflow: hidden; vertical-align: bottom; }
 .matrix td.lit, .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 40%, transparent); }
 .fig[data-theme="dark"] .matrix td.lit, .fig[data-theme="dark"] .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 20%, transparent); } /* AA for text on it */
-.matrix-heads { display: flex; padding: 0 5px; font-size: 0.82em; }
-.matrix-heads .head { width: var(--cell-w, 3.3em); text-align: end; padding: 0 0.25em; font: italic 700 1em/1.2 Georgia, serif; }
+.matrix-heads { display: grid; grid-template-columns: repeat(var(--cols), var(--cell)); padding: 0 5px; font-size: 0.82em; }
+.matrix-heads .head { text-align: end; padding: 0 var(--cell-pad, 0.25em); font: italic 700 1em/1.2 Georgia, serif; }
 .matrix-heads b { font-style: normal; }
 .matrix-wrap.dim { color: var(--muted); } /* not opacity: faded numbers fell below AA contrast */
 .matrix-wrap.current .bracket::before, .matrix-wrap.current .bracket::after { border-color: var(--accent); border-width: 2.5px; }
@@ -105,11 +109,10 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 }
 @container fig (max-width: 559px) {
   .below { min-height: var(--reserve-narrow, 18em); }
-  .fig { --cell-w: 3em; }
+  .matrix, .matrix-heads { --cell-w: 3em; --cell-pad: 0.15em; } /* not on .fig: a container query cannot style its container */
   .row { gap: 0.3em 0.5em; }
   .matrix-wrap { flex-direction: column; align-items: flex-start; gap: 0; }
   .matrix, .matrix-heads { font-size: 0.74em; }
-  .matrix .num, .matrix-heads .head { padding: 0 0.15em; }
   .slider input { width: 7em; }
   .strip { font-size: 0.8em; }
 }

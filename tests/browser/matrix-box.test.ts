@@ -2,9 +2,13 @@
 // writing its numbers re-lays out that box only, and nothing is clipped or left over. The cells themselves are not
 // contained: on the chapter page each contained box that is re-laid out costs about 0.35 ms, so 48 contained cells
 // made a panel update of the flagship figure cost 15–19 ms of layout; four contained grids cost 2–4 (measured
-// 2026-12-18, forced layout after writing every cell). The second test holds the chapter to that.
+// 2026-12-18, forced layout after writing every cell). The second test holds the chapter to that. The third: every
+// number a matrix shows, in states at the ends of each field's range, fits inside its cell's padding in the font the
+// browser picked (here DejaVu Sans, whose minus sign is a third wider than its digits).
 import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
+import type { Field } from '../../src/embed/schema.ts';
+import { SCHEMAS } from '../../src/scenes/schemas.ts';
 import { gotoPage } from './harness.ts';
 import { useBrowser } from './use-browser.ts';
 
@@ -79,4 +83,62 @@ describe('live matrices: one contained box each, the size of its grid', () => {
       await context.close();
     }
   }, 240_000);
+
+  it('every number fits inside its cell, in states at the ends of every range, at 760 and 360 px', async () => {
+    let seed = 7;
+    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648) * 2 - 1; // in [−1, 1)
+    const value = (f: Field, k: number): unknown => {
+      const pick = (lo: number, hi: number) => (k < 4 ? (k % 2 ? hi : lo) : lo + ((rand() + 1) / 2) * (hi - lo));
+      switch (f.kind) {
+        case 'vec3': {
+          const m = f.nonZero && f.maxAbs === undefined ? 1 : (f.maxAbs ?? 1e6);
+          const signs = [[-1, -1, -1], [1, 1, 1], [-1, 1, -1], [1, -1, 1]][k];
+          return signs ? signs.map((x) => x * m) : [rand() * m, rand() * m, rand() * m];
+        }
+        case 'angle': return pick(f.min ?? -2 * Math.PI, f.max ?? 2 * Math.PI);
+        case 'number': return pick(f.min, f.max);
+        case 'int': return Math.round(pick(f.min, f.max));
+        case 'enum': return f.values[k % f.values.length];
+        case 'boolean': return k % 2 === 1;
+      }
+    };
+    const context = await browser().newContext({ viewport: { width: 760, height: 1000 } });
+    try {
+      const page = await context.newPage();
+      const over: string[] = [];
+      let checked = 0;
+      for (const width of [760, 360]) {
+        await page.setViewportSize({ width, height: 1000 });
+        for (const name of FIGURE_NAMES) {
+          await gotoPage(page, `${url}embed.html#figure=${name}`);
+          await page.waitForFunction(() => ['live', 'still'].includes((document.querySelector('tg-figure') as unknown as { status: string })?.status), null, { timeout: 60_000 });
+          const fields = Object.entries(SCHEMAS[name].fields).filter(([, f]) => f.kind !== 'boolean'); // playing: no
+          for (let k = 0; k < 7; k++) {
+            const state = Object.fromEntries(fields.map(([key, f]) => [key, value(f, k)]));
+            const ok = await page.evaluate((p) => (document.querySelector('tg-figure') as unknown as { setState(p: unknown): boolean }).setState(p), state);
+            expect(ok, `${name}: setState(${JSON.stringify(state)})`).toBe(true);
+            await page.waitForTimeout(300); // the panel is rewritten at most 5 times a second
+            const found = await page.evaluate(() => [...document.querySelector('tg-figure')!.shadowRoot!.querySelectorAll<HTMLElement>('.matrix .num')].flatMap((n) => {
+              const text = n.firstChild;
+              const box = n.getBoundingClientRect().width; // not clientWidth: that is rounded to a whole px
+              if (!text || !text.textContent || !box) return []; // not shown (a matrix of another mode)
+              const range = document.createRange();
+              range.selectNodeContents(text);
+              const cs = getComputedStyle(n);
+              const room = box - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
+              const ink = range.getBoundingClientRect().width;
+              return [{ text: text.textContent, ink, room }];
+            }));
+            checked += found.length;
+            const worst = found.filter((c) => c.ink > c.room + 0.01).sort((a, b) => b.ink - b.room - (a.ink - a.room))[0];
+            if (worst) over.push(`${name} at ${width} px: "${worst.text}" is ${worst.ink.toFixed(1)} px in a cell with ${worst.room.toFixed(1)} px of room`);
+          }
+        }
+      }
+      expect(checked).toBeGreaterThan(5000);
+      expect(over).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  }, 400_000);
 });

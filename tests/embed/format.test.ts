@@ -1,7 +1,9 @@
-// The panels' number formats (src/embed/dom.ts fmt, fmtSmall). Expected texts are written out by hand.
+// The panels' number formats (src/embed/dom.ts fmt, fmtSmall) and the cell widths they are given
+// (src/embed/matrix-view.ts cellChars). Expected texts are written out by hand.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { fmt, fmtSmall } from '../../src/embed/dom.ts';
+import { cellChars } from '../../src/embed/matrix-view.ts';
 
 const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 /** "2.2 × 10⁻¹⁶" → 2.2e-16, by reading the text (not by calling the formatter again). */
@@ -49,5 +51,14 @@ describe('fmtSmall: "0", two decimals, or a mantissa from 1.0 to 9.9 times a pow
       // half a unit in the mantissa's last place (0.05 × the power of ten), with room for the doubles' own rounding
       expect(Math.abs(value - x)).toBeLessThanOrEqual(0.05 * (value / mantissa) * (1 + 1e-9));
     }), { numRuns: 2000 });
+  });
+});
+
+describe('cellChars: how wide a number is in widths of "0", erring wide', () => {
+  it('by hand: a digit is 1, "−" 1.35 (DejaVu Sans: 0.838 em against 0.636 for "0"), "." 0.5', () => {
+    expect(cellChars('−0.00')).toBe(4.85);
+    expect(cellChars('−100.00')).toBe(6.85);
+    expect(cellChars('12')).toBe(2);
+    expect(cellChars('−1')).toBe(2.35);
   });
 });

@@ -194,10 +194,12 @@ export default defineFigure<State, Derived>({
     ctx.controls.append(len.el, demos);
 
     // Wider cells for 𝕏_v and v: their entries reach ±100.
-    const mX = new MatrixView({ label: 'X sub v, 3 by 3', rows: 3, cols: 3, caption: math(Xv(), ' ='), cellWidth: 3.9 });
+    // X_v holds the components of v, and v's may reach ±100 (the state's limit; the slider stops at 20).
+    const WIDEST = '−100.00';
+    const mX = new MatrixView({ label: 'X sub v, 3 by 3', rows: 3, cols: 3, caption: math(Xv(), ' ='), widest: WIDEST });
     const mQ = new MatrixView({ label: 'Q, 3 by 3', rows: 3, cols: 3, caption: math('Q = (I + ', Xv(), ')(I − ', Xv(), ')⁻¹ =') });
-    const mV = new MatrixView({ label: 'v', rows: 3, cols: 1, caption: math(['v'], ' ='), cellWidth: 3.9 });
-    const mBack = new MatrixView({ label: 'v recovered from Q', rows: 3, cols: 1, caption: math('(Q − I)(Q + I)⁻¹ → ', ['v'], '′ ='), cellWidth: 3.9 });
+    const mV = new MatrixView({ label: 'v', rows: 3, cols: 1, caption: math(['v'], ' ='), widest: WIDEST });
+    const mBack = new MatrixView({ label: 'v recovered from Q', rows: 3, cols: 1, caption: math('(Q − I)(Q + I)⁻¹ → ', ['v'], '′ ='), widest: WIDEST });
     const normText = liveText('cell');
     const theta = liveText('cell');
     const thetaAc = liveText('cell');

@@ -161,7 +161,7 @@ export default defineFigure<State, Derived>({
     const mChi = new MatrixView({ label: 'chi, the cross-product matrix of the first factor', rows: 3, cols: 3, caption: m('χ', h('sub', {}, h('b', {}, chiSub.el))) });
     const secB = h('b', {}, secName.el);
     const mSec = new MatrixView({ label: 'the second factor', rows: 3, cols: 1, caption: m(secB) });
-    const mProd = new MatrixView({ label: 'the cross product', rows: 3, cols: 1, caption: m(' = '), colKeys: ['p'], onHover: hover });
+    const mProd = new MatrixView({ label: 'the cross product', rows: 3, cols: 1, caption: m(' = '), colKeys: ['p'], onHover: hover, widest: '−72.00' }); // |a×b|'s components ≤ 2 · 6 · 6
     mProd.el.querySelector('.matrix-heads b')?.replaceChildren(prodName.el);
     const chiOk = liveMark();
     const boxChi = box('(6.17), (6.18) crossing with a fixed vector is a matrix',

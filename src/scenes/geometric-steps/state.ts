@@ -6,4 +6,4 @@ export const schema = defineSchema('geometric-steps', 'Rotation about an arbitra
   angle: angle(deg(60), { label: 'angle θ' }),
   /** 0 = all five; 1 = R(φx, x); 2 = R(φy, y); 3 = R(θ, z); 4 = R(−φy, y); 5 = R(−φx, x). */
   step: int(0, 0, 5, 'step of the card'),
-}, { aspect: '4 / 3', reserve: '22.5em', reserveNarrow: '35em' });
+}, { aspect: '4 / 3', reserve: '27.3em', reserveNarrow: '35em' });

@@ -7,4 +7,4 @@ export const schema = defineSchema('to-xz-plane', 'Rotating v into the xz-plane'
   /** The fraction of φx turned so far: 0 = v as it is, 1 = R(φx, x) v = v_xz. */
   turn: number(1, 0, 1, 'fraction of the turn φx'),
   playing: boolean(false, 'playing'),
-}, { aspect: '4 / 3', reserve: '21.5em', reserveNarrow: '27.5em' });
+}, { aspect: '4 / 3', reserve: '21.5em', reserveNarrow: '29.4em' });
