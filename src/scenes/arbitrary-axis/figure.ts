@@ -126,10 +126,11 @@ export default defineFigure<State, Derived>({
     ctx.controls.append(angle.el, play.el, steps.el);
 
     const hover = (key: string | null) => ctx.highlight(key);
+    // The four read as one equation, (6.64), however they wrap: R(θ, v) = [numbers] = R [numbers] · R(θ, z) … · Rᵀ …
     const mProduct = new MatrixView({ label: 'R of theta and v, 4 by 4', rows: 4, cols: 4, caption: caption('R(θ, ', ['v'], ') =') });
     const mR = new MatrixView({ label: 'R, columns t, u, v', rows: 4, cols: 4, caption: caption('= R'), colKeys: ['t', 'u', 'v', null], onHover: hover });
-    const mRz = new MatrixView({ label: 'R of theta and z', rows: 4, cols: 4, caption: caption('R(θ, ', ['z'], ')') });
-    const mRt = new MatrixView({ label: 'R transpose, rows t, u, v', rows: 4, cols: 4, caption: caption('R', 'ᵀ'), rowKeys: ['t', 'u', 'v', null], onHover: hover });
+    const mRz = new MatrixView({ label: 'R of theta and z', rows: 4, cols: 4, caption: caption('· R(θ, ', ['z'], ')') });
+    const mRt = new MatrixView({ label: 'R transpose, rows t, u, v', rows: 4, cols: 4, caption: caption('· R', 'ᵀ'), rowKeys: ['t', 'u', 'v', null], onHover: hover });
     const orth = liveText('cell', '7em');
     const det = liveText('cell', '5em');
     const orthMark = liveMark();
