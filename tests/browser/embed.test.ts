@@ -589,11 +589,12 @@ describe('the chapter and the embed page under the CSP, loading nothing from ano
     ['chapter', ''],
     ['embed page', 'embed.html#figure=arbitrary-axis&axis=1,1,0&angle=30'],
   ] as const) {
-    it(`${label}: CSP header sent, no violation, no console problem, every request same-origin`, async () => {
+    it(`${label}: CSP and COOP headers sent, no violation, no console problem, every request same-origin`, async () => {
       const w = await watch(browser());
       try {
         const response = await gotoPage(w.page, `${siteUrl}${path}`);
         expect(response!.headers()['content-security-policy']).toMatch(/default-src 'self'/);
+        expect(response!.headers()['cross-origin-opener-policy']).toBe('same-origin');
         const sel = label === 'chapter' ? 'tg-figure[name="arbitrary-axis"]' : 'tg-figure';
         await w.page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), sel);
         expect(await settled(w.page, sel)).toBe('live');

@@ -1,10 +1,14 @@
-// A small static server for the built site: serves dist/ at / and under a sub-path, with the CSP and gzip.
+// A small static server for the built site: serves dist/ at / and under a sub-path, with the CSP, COOP and gzip.
 import { createServer, type Server, type IncomingMessage, type ServerResponse } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 export const CSP = "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:";
+/** The pages open in a browsing-context group of their own: no other site's window keeps a handle on them, and the
+ * browser gives them a renderer process of their own (so nothing left over from the page before shares their main
+ * thread). public/_headers asks the same of Netlify and Cloudflare Pages (tests/embed/headers.test.ts). */
+export const COOP = 'same-origin';
 
 const TYPES: Record<string, string> = {
   '.html': 'text/html; charset=utf-8',
@@ -71,6 +75,7 @@ export async function startStaticServer(options: StaticServerOptions): Promise<R
         'X-Content-Type-Options': 'nosniff',
       };
       if (options.csp !== false && ext === '.html') headers['Content-Security-Policy'] = CSP;
+      if (ext === '.html') headers['Cross-Origin-Opener-Policy'] = COOP;
       const acceptsGzip = /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''));
       if (acceptsGzip && COMPRESSIBLE.has(ext)) {
         let gz = cache.get(file);
