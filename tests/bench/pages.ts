@@ -451,7 +451,7 @@ async function main(): Promise<void> {
   console.log(`- node ${process.version}; Chromium ${chromiumVersion} at ${chromiumPath()}, headless; playwright-core; Lighthouse ${lhVersion}`);
   console.log(`- CPU: ${cpus()[0]?.model ?? '?'} × ${cpus().length}; load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} (at the end)`);
   console.log(`- Chromium flags: ${[...CHROMIUM_FLAGS, ...EXTRA_FLAGS].join(' ')} (Lighthouse: --headless=new --remote-debugging-port=0 plus the same, without --enable-precise-memory-info)`);
-  console.log(`- viewport ${VIEWPORT.width}×${VIEWPORT.height} at scale 1; site built by vite build (production), served by tests/browser/server.ts (gzip, CSP)`);
+  console.log(`- viewport ${VIEWPORT.width}×${VIEWPORT.height} at scale 1; site built by vite build (production), served by tests/browser/server.ts (gzip, CSP, COOP)`);
   console.log(`- Lighthouse presets: desktop = lighthouse/core/config/desktop-config.js, mobile = the default config (simulated throttling); ${LH_RUNS} run(s) each, a fresh Chromium per run`);
   if (failed && process.env.BENCH_STRICT === '1') process.exitCode = 1;
 }
