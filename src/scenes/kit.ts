@@ -232,9 +232,10 @@ export class Kit {
     return scene;
   }
 
-  /** The default camera: 30° field of view, looking at the origin (the framework orbits it). */
+  /** The default camera: 30° field of view, looking at the origin (the framework orbits it). Its far plane, 400,
+   *  lies past the longest vector any figure draws (Cayley's v reaches 173 at the end of its slider). */
   camera(): PerspectiveCamera {
-    return new PerspectiveCamera(30, 4 / 3, 0.1, 100);
+    return new PerspectiveCamera(30, 4 / 3, 0.1, 400);
   }
 
   /** Shaft along +z from 0 to 1 (scaled along z by the arrow length). */

@@ -7,8 +7,8 @@
 // browser picked (here DejaVu Sans, whose minus sign is a third wider than its digits).
 import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
-import type { Field } from '../../src/embed/schema.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
+import { extremeState, seededRand } from './extreme-states.ts';
 import { gotoPage } from './harness.ts';
 import { useBrowser } from './use-browser.ts';
 
@@ -85,23 +85,7 @@ describe('live matrices: one contained box each, the size of its grid', () => {
   }, 240_000);
 
   it('every number fits inside its cell, in states at the ends of every range, at 760 and 360 px', async () => {
-    let seed = 7;
-    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648) * 2 - 1; // in [−1, 1)
-    const value = (f: Field, k: number): unknown => {
-      const pick = (lo: number, hi: number) => (k < 4 ? (k % 2 ? hi : lo) : lo + ((rand() + 1) / 2) * (hi - lo));
-      switch (f.kind) {
-        case 'vec3': {
-          const m = f.nonZero && f.maxAbs === undefined ? 1 : (f.maxAbs ?? 1e6);
-          const signs = [[-1, -1, -1], [1, 1, 1], [-1, 1, -1], [1, -1, 1]][k];
-          return signs ? signs.map((x) => x * m) : [rand() * m, rand() * m, rand() * m];
-        }
-        case 'angle': return pick(f.min ?? -2 * Math.PI, f.max ?? 2 * Math.PI);
-        case 'number': return pick(f.min, f.max);
-        case 'int': return Math.round(pick(f.min, f.max));
-        case 'enum': return f.values[k % f.values.length];
-        case 'boolean': return k % 2 === 1;
-      }
-    };
+    const rand = seededRand(7);
     const context = await browser().newContext({ viewport: { width: 760, height: 1000 } });
     try {
       const page = await context.newPage();
@@ -112,9 +96,8 @@ describe('live matrices: one contained box each, the size of its grid', () => {
         for (const name of FIGURE_NAMES) {
           await gotoPage(page, `${url}embed.html#figure=${name}`);
           await page.waitForFunction(() => ['live', 'still'].includes((document.querySelector('tg-figure') as unknown as { status: string })?.status), null, { timeout: 60_000 });
-          const fields = Object.entries(SCHEMAS[name].fields).filter(([, f]) => f.kind !== 'boolean'); // playing: no
           for (let k = 0; k < 7; k++) {
-            const state = Object.fromEntries(fields.map(([key, f]) => [key, value(f, k)]));
+            const state = extremeState(SCHEMAS[name].fields, k, rand);
             const ok = await page.evaluate((p) => (document.querySelector('tg-figure') as unknown as { setState(p: unknown): boolean }).setState(p), state);
             expect(ok, `${name}: setState(${JSON.stringify(state)})`).toBe(true);
             await page.waitForTimeout(300); // the panel is rewritten at most 5 times a second

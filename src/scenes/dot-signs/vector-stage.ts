@@ -37,6 +37,9 @@ const MX = 0.86;
 const MY = 0.82;
 const MIN_S = 0.85;
 const MAX_S = 200;
+/** The camera's near and far planes at s = 1 (both scale with s; see apply). */
+const NEAR = 0.1;
+const FAR = 400;
 
 const reducedMotion = () => typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 
@@ -213,8 +216,6 @@ export class VectorStage {
     this.requestRender = requestRender;
     this.overlay = kit.overlay;
     this.camera = kit.camera();
-    this.camera.near = 0.1;
-    this.camera.far = 400;
     this.rig.matrixAutoUpdate = false;
     this.rig.add(this.camera);
     this.group.matrixAutoUpdate = false;
@@ -324,6 +325,12 @@ export class VectorStage {
     // away along its line of sight, its aim unchanged. The framework's orbit still turns the camera inside the rig.
     const turn = rotationY((VIEW_AZIMUTH - RUNTIME_AZIMUTH) * DEG);
     this.kit.place(this.rig, multiply(translation(0, TARGET_Y, 0), multiply(turn, multiply(scale(s, s, s), translation(0, -TARGET_Y, 0)))));
+    // three.js leaves the rig's scale out of the camera's view matrix (Camera.updateMatrixWorld), so the camera stands
+    // s times as far from what it looks at, in world units: the near and far planes go with it. Fixed at 0.1 and 400,
+    // from s ≈ 60 on (a × b of length 100) the far plane cut off the origin and everything past it.
+    this.camera.near = NEAR * s;
+    this.camera.far = FAR * s;
+    this.camera.updateProjectionMatrix();
     this.rig.updateMatrixWorld(true);
   }
 
