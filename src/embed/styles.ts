@@ -6,6 +6,11 @@ const vars = (p: Palette) =>
     .map(([k, v]) => `--${k}: ${v};`)
     .join(' ');
 
+/** A handle's hit area, and the inset of the ring drawn round it when it is focused or dragged: the ring is
+ *  HANDLE_PX − 2 × RING_INSET_PX across (src/scenes/runtime.ts keeps the labels off it). */
+export const HANDLE_PX = 44;
+export const RING_INSET_PX = 6;
+
 export const STYLES = `
 :host { display: block; margin: 1.5rem 0; font: 15px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; text-align: start; }
 :host([hidden]) { display: none; }
@@ -31,11 +36,11 @@ export const STYLES = `
 .label[hidden] { display: none; }
 .label b { font-style: normal; }
 .label.lit { outline: 2px solid var(--highlight); }
-.handle { position: absolute; left: 0; top: 0; width: 44px; height: 44px; margin: -22px 0 0 -22px; border-radius: 50%;
+.handle { position: absolute; left: 0; top: 0; width: ${HANDLE_PX}px; height: ${HANDLE_PX}px; margin: ${-HANDLE_PX / 2}px 0 0 ${-HANDLE_PX / 2}px; border-radius: 50%;
   pointer-events: auto; touch-action: none; cursor: grab; outline: none; will-change: transform; }
 .handle::after { content: ""; position: absolute; inset: 10px; border-radius: 50%; border: 2px dashed transparent; }
 .handle:hover::after { border-color: var(--muted); }
-.handle:focus-visible::after, .handle.dragging::after { border: 3px solid var(--accent); inset: 6px; }
+.handle:focus-visible::after, .handle.dragging::after { border: 3px solid var(--accent); inset: ${RING_INSET_PX}px; }
 .handle.dragging { cursor: grabbing; }
 .handle[hidden] { display: none; }
 .tools { position: absolute; top: 6px; right: 6px; z-index: 3; display: flex; gap: 4px; }

@@ -4,6 +4,7 @@ import { Mesh, PerspectiveCamera, Raycaster, Vector2, Vector3 } from 'three';
 import type { FigureDefinition, FigureScene, HandleSpec, SceneContext, Source } from './contract.ts';
 import type { AnyState, Vec3Value } from '../embed/schema.ts';
 import { PALETTES, type ThemeName } from '../embed/palette.ts';
+import { HANDLE_PX, RING_INSET_PX } from '../embed/styles.ts';
 import { unitize } from '../math/index.ts';
 import { Kit } from './kit.ts';
 import { separateLabels, type LabelBox } from './label-layout.ts';
@@ -133,9 +134,9 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   };
 
   // The labels' boxes on the screen, kept apart (separateLabels); made once, rewritten each frame. The ring drawn
-  // round a focused or dragged handle (.handle::after in src/embed/styles.ts, 32 px across) comes first, so the
-  // labels keep off it too: the axis's own label sits that close to its tip.
-  const RING = 32;
+  // round a focused or dragged handle (.handle::after in src/embed/styles.ts) comes first, so the labels keep off
+  // it too: the axis's own label sits that close to its tip.
+  const RING = HANDLE_PX - 2 * RING_INSET_PX;
   const boxes: LabelBox[] = [];
   const fronts: boolean[] = [];
   const box = (i: number) => (boxes[i] ??= { x: 0, y: 0, w: 0, h: 0 });
