@@ -7,7 +7,7 @@ import { PALETTES, type ThemeName } from '../embed/palette.ts';
 import { HANDLE_PX, RING_INSET_PX } from '../embed/styles.ts';
 import { unitize } from '../math/index.ts';
 import { Kit } from './kit.ts';
-import { separateLabels, type LabelBox } from './label-layout.ts';
+import { keepInside, separateLabels, type Bounds, type LabelBox } from './label-layout.ts';
 import { getSharedRenderer, type RenderView } from './renderer.ts';
 
 /** What the element gives the scene (the element itself never imports three). */
@@ -137,6 +137,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   // round a focused or dragged handle (.handle::after in src/embed/styles.ts) comes first, so the labels keep off
   // it too: the axis's own label sits that close to its tip.
   const RING = HANDLE_PX - 2 * RING_INSET_PX;
+  const bounds: Bounds = { w: 0, h: 0, margin: 2 }; // the stage; a label keeps 2 px inside its edges
   const boxes: LabelBox[] = [];
   const fronts: boolean[] = [];
   const box = (i: number) => (boxes[i] ??= { x: 0, y: 0, w: 0, h: 0 });
@@ -164,7 +165,10 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       b.w = l.visible && fronts[i] ? l.width : 0;
       b.h = l.height;
     }
-    separateLabels(boxes, k + labels.length);
+    bounds.w = w;
+    bounds.h = h;
+    keepInside(boxes, k, k + labels.length, bounds);
+    separateLabels(boxes, k + labels.length, undefined, bounds);
     for (let i = 0; i < labels.length; i++) labels[i]!.place(boxes[k + i]!.x, boxes[k + i]!.y, fronts[i]!);
     for (const hd of handles) {
       if (Math.abs(hd.x - hd.lastX) < 0.25 && Math.abs(hd.y - hd.lastY) < 0.25) continue;

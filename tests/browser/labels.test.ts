@@ -1,9 +1,13 @@
 // The figures' labels never cover one another (src/scenes/label-layout.ts): in every figure at 360 and 760 px, and
 // in the flagship at 320 px through a sweep of axes; nor the ring round a focused handle. Before the rule, the
-// flagship's u and θ overlapped at 320 px, and its label v lay under the ring when the handle had the focus.
+// flagship's u and θ overlapped at 320 px, and its label v lay under the ring when the handle had the focus. And no
+// label is cut by the stage's edge: before keepInside, at 360 px the cross figure's y lost its top in every state,
+// and dot-shadow's b half of itself.
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
+import { SCHEMAS } from '../../src/scenes/schemas.ts';
+import { extremeState, seededRand } from './extreme-states.ts';
 import { openPage, type WatchedPage } from './harness.ts';
 import { twoFrames } from './drag-cost.ts';
 import { useBrowser } from './use-browser.ts';
@@ -52,6 +56,40 @@ describe('labels', () => {
           expect(r.out, `${name} at ${width} px`).toEqual([]);
         }
         expect(shownAll, 'labels were shown').toBeGreaterThan(40);
+        expect(w.problems).toEqual([]);
+      } finally {
+        await w.close();
+      }
+    }
+  });
+
+  it('no label is cut by the stage’s edge: one partly on the stage is wholly on it, in every figure at 760 and 360 px, at the ends of its ranges', async () => {
+    const rand = seededRand(5);
+    for (const width of [760, 360]) {
+      const w = await openPage(browser(), 'about:blank', { viewport: { width, height: 1100 } });
+      try {
+        const cut: string[] = [];
+        let seen = 0;
+        for (const name of FIGURE_NAMES) {
+          await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
+          await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+          for (let k = -1; k < 7; k++) {
+            if (k >= 0) expect(await setFigureState(w.page, extremeState(SCHEMAS[name].fields, k, rand)), `${name} state ${k}`).toBe(true);
+            await twoFrames(w.page);
+            const r = await w.page.evaluate(() => {
+              const root = document.querySelector('tg-figure')!.shadowRoot!;
+              const st = root.querySelector('.stage')!.getBoundingClientRect();
+              const shown = [...root.querySelectorAll<HTMLElement>('.label')].filter((l) => !l.hidden && l.textContent!.trim()).map((l) => ({ t: l.textContent!, r: l.getBoundingClientRect() }));
+              const onStage = shown.filter(({ r }) => r.right > st.left && r.left < st.right && r.bottom > st.top && r.top < st.bottom);
+              const cutOff = onStage.filter(({ r }) => r.left < st.left - 0.5 || r.right > st.right + 0.5 || r.top < st.top - 0.5 || r.bottom > st.bottom + 0.5);
+              return { seen: onStage.length, cut: cutOff.map(({ t, r }) => `"${t}" at ${Math.round(r.left - st.left)}, ${Math.round(r.top - st.top)} in a ${Math.round(st.width)} × ${Math.round(st.height)} stage`) };
+            });
+            seen += r.seen;
+            for (const c of r.cut) cut.push(`${name} at ${width} px, state ${k}: ${c}`);
+          }
+        }
+        expect(seen, 'labels were on the stages').toBeGreaterThan(300);
+        expect(cut).toEqual([]);
         expect(w.problems).toEqual([]);
       } finally {
         await w.close();

@@ -1,8 +1,9 @@
 // separateLabels (src/scenes/label-layout.ts): labels that would cover one another move apart, the shortest way,
-// and the earlier label keeps its place. Expected places are worked out by hand from the rule in its comment.
+// and the earlier label keeps its place; keepInside: a label partly off the stage moves in whole. Expected places are
+// worked out by hand from the rules in their comments.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { separateLabels, type LabelBox } from '../../src/scenes/label-layout.ts';
+import { keepInside, separateLabels, type Bounds, type LabelBox } from '../../src/scenes/label-layout.ts';
 
 const box = (x: number, y: number, w = 12, h = 17): LabelBox => ({ x, y, w, h });
 const overlap = (a: LabelBox, b: LabelBox, gap: number) =>
@@ -84,6 +85,53 @@ describe('separateLabels', () => {
         expect(clear || unmoved, `label ${i}`).toBe(true);
         if (i === 0) expect(unmoved).toBe(true);
       }
+    }));
+  });
+});
+
+describe('keepInside, and separateLabels within the stage', () => {
+  const stage: Bounds = { w: 100, h: 80, margin: 2 };
+  const within = (a: LabelBox, b: Bounds) =>
+    a.x - a.w / 2 >= b.margin - 1e-9 && a.x + a.w / 2 <= b.w - b.margin + 1e-9 && a.y - a.h / 2 >= b.margin - 1e-9 && a.y + a.h / 2 <= b.h - b.margin + 1e-9;
+
+  it('moves a label cut by an edge in, to the margin; leaves one inside, one wholly off the stage, and hidden ones', () => {
+    // 14 × 17 at (3, 40): its left edge at −4 → x = 2 + 7 = 9. At (96, 79): right edge 103 → 100 − 2 − 7 = 91; bottom
+    // 87.5 → 80 − 2 − 8.5 = 69.5. At (50, 40): inside. At (−20, 40): wholly off (its right edge at −13). Width 0: hidden.
+    const b = [box(3, 40, 14), box(96, 79, 14), box(50, 40, 14), box(-20, 40, 14), box(1, 1, 0)];
+    keepInside(b, 0, b.length, stage);
+    expect(b).toEqual([box(9, 40, 14), box(91, 69.5, 14), box(50, 40, 14), box(-20, 40, 14), box(1, 1, 0)]);
+  });
+
+  it('takes only boxes from … to, and centres a label wider than the stage', () => {
+    const b = [box(3, 40, 14), box(3, 40, 140)];
+    keepInside(b, 1, 2, stage);
+    expect(b).toEqual([box(3, 40, 14), box(50, 40, 140)]);
+  });
+
+  it('a label moved apart near the edge takes the nearest place inside the stage, not one past the edge', () => {
+    // Both 12 × 17, gap 2, the stage's x range for them [8, 92]. Right of the first: x = 104 (out); left: x = 76,
+    // 16 away; below: y = 69, 17 away; above: y = 31, 21 away → (76, 52). Without the stage: the right, 12 away.
+    const b = [box(90, 50), box(92, 52)];
+    separateLabels(b, 2, 2, stage);
+    expect(b[1]).toEqual(box(76, 52));
+    const free = [box(90, 50), box(92, 52)];
+    separateLabels(free, 2, 2);
+    expect(free[1]).toEqual(box(104, 52));
+  });
+
+  const at = fc.integer({ min: -1600, max: 3200 }).map((k) => k / 16);
+  const size = fc.integer({ min: 32, max: 480 }).map((k) => k / 16);
+  const label = fc.record({ x: at, y: at, w: size, h: size });
+
+  it('afterwards every label partly on the stage is wholly on it, and stays so when labels move apart (property)', () => {
+    const big: Bounds = { w: 160, h: 120, margin: 2 };
+    fc.assert(fc.property(fc.array(label, { maxLength: 6 }), (list) => {
+      const out = list.map((l) => ({ ...l }));
+      const seen = out.map((a) => a.x + a.w / 2 > 0 && a.x - a.w / 2 < big.w && a.y + a.h / 2 > 0 && a.y - a.h / 2 < big.h);
+      keepInside(out, 0, out.length, big);
+      out.forEach((a, i) => expect(seen[i] ? within(a, big) : a.x === list[i]!.x && a.y === list[i]!.y, `label ${i}`).toBe(true));
+      separateLabels(out, out.length, 2, big);
+      out.forEach((a, i) => expect(!seen[i] || within(a, big), `label ${i} after moving apart`).toBe(true));
     }));
   });
 });
