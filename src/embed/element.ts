@@ -5,6 +5,7 @@ import type { MountedScene, SceneHost } from '../scenes/runtime.ts';
 import { ALL_FIELD_NAMES, SCHEMAS } from '../scenes/schemas.ts';
 import { isFigureName } from './figure-names.ts';
 import { h } from './dom.ts';
+import { MessageStrip } from './strip.ts';
 import type { ThemeName } from './palette.ts';
 import { applyPartial, formatField, parseField, quote, type AnyState, type Schema, type Vec3Value } from './schema.ts';
 import { STYLES } from './styles.ts';
@@ -53,8 +54,7 @@ export class TgFigure extends HTMLElement {
   private readonly stage: HTMLElement;
   private readonly overlay: HTMLElement;
   private readonly tools: HTMLElement;
-  private readonly strip: HTMLElement;
-  private readonly stripText: HTMLElement;
+  private readonly strip = new MessageStrip();
   private readonly controlsEl: HTMLElement;
   private readonly panelEl: HTMLElement;
   private readonly below: HTMLElement;
@@ -100,13 +100,11 @@ export class TgFigure extends HTMLElement {
     this.tools = h('div', { class: 'tools' });
     this.stage = h('div', { class: 'stage', part: 'stage', role: 'group', tabindex: '0' },
       h('div', { class: 'still' }, h('slot')), this.overlay, this.tools);
-    this.stripText = h('span', { class: 'msg' });
-    this.strip = h('div', { class: 'strip', role: 'status' }, this.stripText);
     this.controlsEl = h('div', { class: 'controls', part: 'controls' });
     this.panelEl = h('div', { class: 'panel', part: 'panel' });
     this.live = h('div', { class: 'sr-only', 'aria-live': 'polite', 'aria-atomic': 'true' });
     this.below = h('div', { class: 'below' }, this.controlsEl, this.panelEl);
-    this.wrap = h('div', { class: 'fig', part: 'figure', 'data-theme': 'light' }, this.stage, this.strip, this.below, this.live);
+    this.wrap = h('div', { class: 'fig', part: 'figure', 'data-theme': 'light' }, this.stage, this.strip.el, this.below, this.live);
     this.shadow.append(h('style', {}, STYLES), this.wrap); // first: a figure's own <style> may refine it
     this.wrap.addEventListener('keydown', (e) => this.onKey(e));
     // A drag's last numbers show the moment it ends, not up to PANEL_MS later.
@@ -368,35 +366,28 @@ export class TgFigure extends HTMLElement {
 
   private showAlert(text: string): void {
     clearTimeout(this.alertTimer);
-    this.strip.className = 'strip alert';
-    this.strip.setAttribute('role', 'alert');
-    this.stripText.textContent = text;
-    this.strip.title = text;
+    this.strip.show(text, 'alert');
     this.alertTimer = window.setTimeout(() => this.clearAlert(), 15000);
   }
 
   private clearAlert(): void {
-    if (!this.strip.classList.contains('alert')) return;
+    if (this.strip.kind !== 'alert') return;
     clearTimeout(this.alertTimer);
-    this.strip.setAttribute('role', 'status');
     this.paintStrip();
   }
 
   private setNotice(text: string): void {
     this.noticeText = text;
-    if (!this.strip.classList.contains('alert')) this.paintStrip();
+    if (this.strip.kind !== 'alert') this.paintStrip();
   }
 
   private setHint(text: string): void {
     this.hintText = text;
-    if (!this.strip.classList.contains('alert')) this.paintStrip();
+    if (this.strip.kind !== 'alert') this.paintStrip();
   }
 
   private paintStrip(): void {
-    const text = this.noticeText || this.hintText;
-    this.strip.className = this.noticeText ? 'strip notice' : 'strip';
-    this.stripText.textContent = text;
-    this.strip.title = text;
+    this.strip.show(this.noticeText || this.hintText, this.noticeText ? 'notice' : 'hint');
   }
 
   private setStatus(s: FigureStatus): void {

@@ -51,6 +51,13 @@ export const STYLES = `
 .strip.alert { color: var(--warn); font-weight: 600; }
 .strip.alert::before { content: "⚠"; font-size: 1.2em; }
 .strip.notice { color: var(--fg); }
+/* A message longer than the strip's two lines: a "more" button at its end opens it (src/embed/strip.ts). */
+.strip-box { position: relative; }
+.strip-box.overflows .strip { padding-right: 4.6em; }
+.strip-box .more { position: absolute; right: 8px; bottom: 4px; font-size: 0.78em; padding: 2px 7px; }
+.strip-box .more[hidden] { display: none; }
+.strip-box.open .strip { max-height: none; }
+.strip-box.open .msg { display: block; -webkit-line-clamp: none; }
 .below { min-height: var(--reserve, 12em); border-top: 1px solid var(--border); }
 .controls { display: flex; flex-wrap: wrap; gap: 0.4em 0.9em; align-items: center; padding: 0.45em 0.75em; min-height: 2.9em; }
 .panel { padding: 0.5em 0.75em 0.75em; border-top: 1px solid var(--border); font-variant-numeric: tabular-nums; overflow-x: auto; }

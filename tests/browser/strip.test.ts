@@ -1,0 +1,107 @@
+// The message strip under a figure's view (src/embed/strip.ts): two lines high whatever it says; a longer message
+// (a phone's hint, a refusal) gets a "more" button that opens the strip to show all of it, and "less" closes it.
+// Before it, at 360 px the end of most hints ("Drag elsewhere to turn the view") and of every refusal ("Kept the last
+// good state") was cut off, for readers who could not hover for the title.
+import type { Page } from 'playwright-core';
+import { describe, expect, inject, it } from 'vitest';
+import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
+import { openPage } from './harness.ts';
+import { twoFrames } from './drag-cost.ts';
+import { useBrowser } from './use-browser.ts';
+
+interface Fig extends HTMLElement { status: string; setState(p: unknown): boolean }
+
+const read = (page: Page) => page.evaluate(() => {
+  const root = document.querySelector('tg-figure')!.shadowRoot!;
+  const strip = root.querySelector<HTMLElement>('.strip')!, msg = root.querySelector<HTMLElement>('.strip .msg')!;
+  const more = root.querySelector<HTMLButtonElement>('.strip-box .more')!;
+  const below = root.querySelector('.below')!.getBoundingClientRect();
+  const b = more.getBoundingClientRect(), s = strip.getBoundingClientRect();
+  return {
+    text: msg.textContent ?? '', role: strip.getAttribute('role'), stripHeight: s.height, belowTop: below.top,
+    allShown: msg.scrollHeight <= msg.clientHeight + 1, button: !more.hidden && b.height > 0, label: more.textContent, expanded: more.getAttribute('aria-expanded'),
+    buttonInside: b.left >= s.left && b.right <= s.right && b.top >= s.top && b.bottom <= s.bottom, liveHasButton: strip.contains(more),
+  };
+});
+const press = (page: Page) => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector<HTMLButtonElement>('.strip-box .more')!.click());
+
+describe('the message strip', () => {
+  const browser = useBrowser();
+
+  it('at 360 px a hint that does not fit gets “more”, which shows all of it, and “less”; a hint that fits gets none; nothing moves until pressed', async () => {
+    const w = await openPage(browser(), 'about:blank', { viewport: { width: 360, height: 1000 } });
+    try {
+      let withButton = 0, without = 0;
+      for (const name of FIGURE_NAMES) {
+        await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
+        await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+        await twoFrames(w.page);
+        const closed = await read(w.page);
+        expect(closed.liveHasButton, `${name}: the button is outside the live region`).toBe(false);
+        if (!closed.button) {
+          expect(closed.allShown, `${name}: “${closed.text}” is cut off, with no button`).toBe(true);
+          without++;
+          continue;
+        }
+        withButton++;
+        expect(closed.allShown, `${name}: a button for a hint that fits`).toBe(false);
+        expect([closed.label, closed.expanded, closed.buttonInside]).toEqual(['more', 'false', true]);
+        await press(w.page);
+        await twoFrames(w.page);
+        const open = await read(w.page);
+        expect([open.allShown, open.label, open.expanded, open.text], name).toEqual([true, 'less', 'true', closed.text]);
+        expect(open.stripHeight, `${name}: opened`).toBeGreaterThan(closed.stripHeight);
+        await press(w.page);
+        await twoFrames(w.page);
+        const again = await read(w.page);
+        expect([again.label, again.stripHeight, again.belowTop], `${name}: closed again`).toEqual(['more', closed.stripHeight, closed.belowTop]);
+      }
+      expect(withButton, 'hints longer than two lines at 360 px').toBeGreaterThan(3);
+      expect(without, 'hints that fit (or none)').toBeGreaterThan(0);
+      expect(w.problems).toEqual([]);
+    } finally {
+      await w.close();
+    }
+  });
+
+  it('a refusal too long for two lines gets “more” too, from the keyboard; the next message closes the strip; the strip keeps its height', async () => {
+    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 360, height: 1000 } });
+    try {
+      await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+      await twoFrames(w.page);
+      const before = await read(w.page);
+      expect(await w.page.evaluate(() => (document.querySelector('tg-figure') as Fig).setState({ spin: 1 }))).toBe(false);
+      await twoFrames(w.page);
+      const alert = await read(w.page);
+      expect(alert.role).toBe('alert');
+      expect(alert.text).toMatch(/Kept the last good state/);
+      expect([alert.button, alert.allShown, alert.stripHeight, alert.belowTop]).toEqual([true, false, before.stripHeight, before.belowTop]);
+      await w.page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector<HTMLButtonElement>('.strip-box .more')!.focus());
+      await w.page.keyboard.press('Enter');
+      await twoFrames(w.page);
+      expect((await read(w.page)).allShown, 'Enter opens it').toBe(true);
+      expect(await w.page.evaluate(() => (document.querySelector('tg-figure') as Fig).setState({ angle: 'north' }))).toBe(false);
+      await twoFrames(w.page);
+      const next = await read(w.page);
+      expect([next.label, next.expanded, next.stripHeight]).toEqual(['more', 'false', before.stripHeight]);
+      expect(w.problems).toEqual([]);
+    } finally {
+      await w.close();
+    }
+  });
+
+  it('at 760 px the hints fit in two lines: no button', async () => {
+    const w = await openPage(browser(), 'about:blank', { viewport: { width: 760, height: 1000 } });
+    try {
+      for (const name of FIGURE_NAMES) {
+        await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
+        await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+        await twoFrames(w.page);
+        const r = await read(w.page);
+        expect([r.button, r.allShown], name).toEqual([false, true]);
+      }
+    } finally {
+      await w.close();
+    }
+  });
+});
