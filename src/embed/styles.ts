@@ -53,8 +53,8 @@ export const STYLES = `
 .strip.notice { color: var(--fg); }
 /* A message longer than the strip's two lines: a "more" button at its end opens it (src/embed/strip.ts). */
 .strip-box { position: relative; }
-.strip-box.overflows .strip { padding-right: 4.6em; }
-.strip-box .more { position: absolute; right: 8px; bottom: 4px; font-size: 0.78em; padding: 2px 7px; }
+.strip-box.overflows .strip { padding-right: 5em; }
+.strip-box .more { position: absolute; right: 8px; bottom: 5px; min-width: 44px; min-height: 24px; font-size: 0.8em; padding: 2px 8px; } /* a 24 px target at least */
 .strip-box .more[hidden] { display: none; }
 .strip-box.open .strip { max-height: none; }
 .strip-box.open .msg { display: block; -webkit-line-clamp: none; }

@@ -21,6 +21,7 @@ const read = (page: Page) => page.evaluate(() => {
     text: msg.textContent ?? '', role: strip.getAttribute('role'), stripHeight: s.height, belowTop: below.top,
     allShown: msg.scrollHeight <= msg.clientHeight + 1, button: !more.hidden && b.height > 0, label: more.textContent, expanded: more.getAttribute('aria-expanded'),
     buttonInside: b.left >= s.left && b.right <= s.right && b.top >= s.top && b.bottom <= s.bottom, liveHasButton: strip.contains(more),
+    buttonTarget: b.width >= 24 && b.height >= 24, // WCAG 2.2's minimum target size
   };
 });
 const press = (page: Page) => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector<HTMLButtonElement>('.strip-box .more')!.click());
@@ -45,7 +46,7 @@ describe('the message strip', () => {
         }
         withButton++;
         expect(closed.allShown, `${name}: a button for a hint that fits`).toBe(false);
-        expect([closed.label, closed.expanded, closed.buttonInside]).toEqual(['more', 'false', true]);
+        expect([closed.label, closed.expanded, closed.buttonInside, closed.buttonTarget], name).toEqual(['more', 'false', true, true]);
         await press(w.page);
         await twoFrames(w.page);
         const open = await read(w.page);
