@@ -22,7 +22,7 @@ export class MessageStrip {
     this.msg = h('span', { class: 'msg' });
     this.strip = h('div', { class: 'strip', role: 'status' }, this.msg);
     this.more = h('button', { type: 'button', class: 'more', 'aria-expanded': 'false', hidden: true }, 'more');
-    this.more.addEventListener('click', () => this.setOpen(!this.el.classList.contains('open')));
+    this.more.addEventListener('click', () => this.setOpen(!this.isOpen));
     this.el = h('div', { class: 'strip-box' }, this.strip, this.more);
     // A new width can make the message fit, or stop fitting.
     this.resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.check()) : null;

@@ -7,7 +7,7 @@ import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
 import { extremeState, seededRand } from './extreme-states.ts';
-import { gotoPage } from './harness.ts';
+import { openFigure, setFigureState } from './harness.ts';
 import { useBrowser } from './use-browser.ts';
 
 const browser = useBrowser();
@@ -71,12 +71,10 @@ describe('the cameras’ near and far planes', () => {
       const cut: string[] = [];
       let checked = 0;
       for (const name of FIGURE_NAMES) {
-        await gotoPage(page, `${url}embed.html#figure=${name}`);
-        await page.waitForFunction(() => (document.querySelector('tg-figure') as unknown as { status: string })?.status === 'live', null, { timeout: 60_000 });
+        await openFigure(page, url, name);
         const states = [...Array.from({ length: 7 }, (_, k) => extremeState(SCHEMAS[name].fields, k, rand)), ...(BY_HAND[name] ?? [])];
         for (const state of states) {
-          const ok = await page.evaluate((p) => (document.querySelector('tg-figure') as unknown as { setState(p: unknown): boolean }).setState(p), state);
-          expect(ok, `${name}: setState(${JSON.stringify(state)})`).toBe(true);
+          expect(await setFigureState(page, state), `${name}: setState(${JSON.stringify(state)})`).toBe(true);
           await page.waitForTimeout(150); // drawn on the next frame; a view that eases to a new zoom is placed at once here (first fit) or within this
           await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
           const depths = await page.evaluate(DEPTHS);

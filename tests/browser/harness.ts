@@ -34,6 +34,17 @@ export async function gotoPage(page: Page, url: string): Promise<Response | null
   return response;
 }
 
+/** Opens figure `name` alone on the embed page of the site at `site` and waits until its 3-D view is live. */
+export async function openFigure(page: Page, site: string, name: string, timeout = 60_000): Promise<void> {
+  await gotoPage(page, `${site}embed.html#figure=${name}`);
+  await page.waitForFunction(() => (document.querySelector('tg-figure') as unknown as { status?: string } | null)?.status === 'live', null, { timeout });
+}
+
+/** The page's (first) figure's setState(partial): whether it was taken. */
+export function setFigureState(page: Page, partial: Record<string, unknown>): Promise<boolean> {
+  return page.evaluate((p) => (document.querySelector('tg-figure') as unknown as { setState(p: unknown): boolean }).setState(p), partial);
+}
+
 /** Resolves once the chapter's sliced first layout is done (at once on any other page, or with the slicing off). */
 export async function chapterLaidOut(page: Page, timeout = 60_000): Promise<void> {
   await page.waitForFunction(

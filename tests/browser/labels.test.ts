@@ -8,7 +8,7 @@ import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
 import { extremeState, seededRand } from './extreme-states.ts';
-import { openPage, type WatchedPage } from './harness.ts';
+import { openFigure, openPage, setFigureState, type WatchedPage } from './harness.ts';
 import { twoFrames } from './drag-cost.ts';
 import { useBrowser } from './use-browser.ts';
 
@@ -30,7 +30,6 @@ const overlaps = (page: Page, sel: string) => page.evaluate((s) => {
 
 /** A unit axis at azimuth a and elevation e (radians) about y. */
 const axisAt = (a: number, e: number) => [Math.cos(e) * Math.cos(a), Math.sin(e), Math.cos(e) * Math.sin(a)];
-const setFigureState = (page: Page, partial: Record<string, unknown>) => page.evaluate((p) => (document.querySelector('tg-figure') as Fig).setState(p), partial);
 
 describe('labels', () => {
   const browser = useBrowser();
@@ -71,8 +70,7 @@ describe('labels', () => {
         const cut: string[] = [];
         let seen = 0;
         for (const name of FIGURE_NAMES) {
-          await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
-          await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+          await openFigure(w.page, inject('siteUrl'), name);
           for (let k = -1; k < 7; k++) {
             if (k >= 0) expect(await setFigureState(w.page, extremeState(SCHEMAS[name].fields, k, rand)), `${name} state ${k}`).toBe(true);
             await twoFrames(w.page);

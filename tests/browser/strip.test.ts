@@ -5,7 +5,7 @@
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
-import { openPage } from './harness.ts';
+import { openFigure, openPage, setFigureState } from './harness.ts';
 import { twoFrames } from './drag-cost.ts';
 import { useBrowser } from './use-browser.ts';
 
@@ -34,8 +34,7 @@ describe('the message strip', () => {
     try {
       let withButton = 0, without = 0;
       for (const name of FIGURE_NAMES) {
-        await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
-        await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+        await openFigure(w.page, inject('siteUrl'), name);
         await twoFrames(w.page);
         const closed = await read(w.page);
         expect(closed.liveHasButton, `${name}: the button is outside the live region`).toBe(false);
@@ -71,7 +70,7 @@ describe('the message strip', () => {
       await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
       await twoFrames(w.page);
       const before = await read(w.page);
-      expect(await w.page.evaluate(() => (document.querySelector('tg-figure') as Fig).setState({ spin: 1 }))).toBe(false);
+      expect(await setFigureState(w.page, { spin: 1 })).toBe(false);
       await twoFrames(w.page);
       const alert = await read(w.page);
       expect(alert.role).toBe('alert');
@@ -81,7 +80,7 @@ describe('the message strip', () => {
       await w.page.keyboard.press('Enter');
       await twoFrames(w.page);
       expect((await read(w.page)).allShown, 'Enter opens it').toBe(true);
-      expect(await w.page.evaluate(() => (document.querySelector('tg-figure') as Fig).setState({ angle: 'north' }))).toBe(false);
+      expect(await setFigureState(w.page, { angle: 'north' })).toBe(false);
       await twoFrames(w.page);
       const next = await read(w.page);
       expect([next.label, next.expanded, next.stripHeight]).toEqual(['more', 'false', before.stripHeight]);
@@ -95,8 +94,7 @@ describe('the message strip', () => {
     const w = await openPage(browser(), 'about:blank', { viewport: { width: 760, height: 1000 } });
     try {
       for (const name of FIGURE_NAMES) {
-        await w.page.goto(`${inject('siteUrl')}embed.html#figure=${name}`);
-        await w.page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+        await openFigure(w.page, inject('siteUrl'), name);
         await twoFrames(w.page);
         const r = await read(w.page);
         expect([r.button, r.allShown], name).toEqual([false, true]);
