@@ -7,11 +7,15 @@
 //   - dragging the `arbitrary-axis` handle on the chapter page, 300 real pointer moves: main-thread ms per move (CDP
 //     Performance.getMetrics TaskDuration delta ÷ 300, and its CPU time, ThreadTime ÷ 300), the median time of one
 //     pointermove's handlers (performance.now around its dispatch), and the longest task (PerformanceObserver longtask);
+//     then, on the same moves in the same browser, the drag's peer and its floors (tests/browser/drag-cost.ts): what a
+//     page that only listens, moves one div, sets one text node, or has a worker draw its canvas costs per move here;
 //   - JS heap growth over 5,000 drag moves (CDP HeapProfiler.collectGarbage + Runtime.getHeapUsage, after the first
 //     500 and after 5,000);
 //   - Lighthouse 12 (performance, accessibility, best practices, SEO) with the desktop and the mobile (default) presets,
 //     each the median of 3 runs, on a Chromium launched here with a remote-debugging port; then the same presets'
-//     performance on the embed page (embed.html, what an iframe shows), for comparison (no budget).
+//     performance on the embed page (embed.html, what an iframe shows), for comparison (no budget), and on the floor:
+//     a page of a heading and one sentence, the best any page can score on this machine, as it is and with the
+//     site's Cross-Origin-Opener-Policy (a process of its own: dearer for a light page, cheaper for the chapter).
 // Then how it was run (Node, Chromium, CPU and load, flags, date).
 //
 // Environment: BENCH_DIST=dir   use an existing build instead of building;
@@ -24,8 +28,8 @@ import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, readWebglStart, scrollThrough, type WebglStart } from '../browser/harness.ts';
-import { startStaticServer } from '../browser/server.ts';
-import { dragThenPeer, PEER_RATIO, twoFrames, type AxisDrag } from '../browser/drag-cost.ts';
+import { COOP, startStaticServer } from '../browser/server.ts';
+import { dragThenPeer, floorDragCost, PEER_RATIO, stageBox, twoFrames, type AxisDrag, type Floor } from '../browser/drag-cost.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
@@ -35,6 +39,15 @@ const FIG = 'tg-figure[name="arbitrary-axis"]';
 const KB = 1024;
 const MB = 1024 * 1024;
 const started = new Date();
+/** The least page Lighthouse can score (a heading and a sentence; no script, style, font or image): the machine's
+ * floor for each preset, measured in the same run as the chapter; served as it is at FLOOR_PATH, and at
+ * FLOOR_COOP_PATH with the Cross-Origin-Opener-Policy the site's pages are served with (see tests/browser/server.ts). */
+const FLOOR_PATH = '__floor.html';
+const FLOOR_COOP_PATH = '__floor-coop.html';
+const FLOOR_PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><link rel="icon" href="data:,">
+<title>Floor</title><meta name="description" content="The least page: a heading and one sentence."></head>
+<body><main><h1>Floor</h1><p>A heading and one sentence, and nothing else: what any page costs this machine.</p></main></body></html>`;
+const FLOORS: Floor[] = ['listen', 'moveDiv', 'setText', 'workerCanvas'];
 const log = (...a: unknown[]) => console.error('[bench:pages]', ...a); // progress on stderr, the table on stdout
 
 interface Fig extends HTMLElement {
@@ -347,7 +360,15 @@ function entryScriptBytes(dir: string): number {
 
 async function main(): Promise<void> {
   const { dir, temporary } = build();
-  const server = await startStaticServer({ dir });
+  const server = await startStaticServer({
+    dir,
+    extra: (req, res) => {
+      const coop = req.url === `/${FLOOR_COOP_PATH}`;
+      if (!coop && req.url !== `/${FLOOR_PATH}`) return false;
+      res.writeHead(200, { 'content-type': 'text/html; charset=utf-8', ...(coop ? { 'cross-origin-opener-policy': COOP } : {}) }).end(FLOOR_PAGE);
+      return true;
+    },
+  });
   const url = server.url;
   const browser = await launchChromium({ args: EXTRA_FLAGS });
   const chromiumVersion = browser.version();
@@ -397,6 +418,10 @@ async function main(): Promise<void> {
       add('drag: script / layout / style ms per move', `${drag.scriptMsPerMove.toFixed(2)} / ${drag.layoutMsPerMove.toFixed(2)} / ${drag.styleMsPerMove.toFixed(2)}`, '', null);
       add('drag: wall ms per awaited move (frame-bound)', drag.wallMsPerMove.toFixed(0), '', null);
       add('drag: longest task', `${drag.longest.toFixed(0)} ms`, '≤ 50 ms', drag.longest <= 50);
+      const box = await stageBox(f.page, FIG);
+      const floors: string[] = [];
+      for (const floor of FLOORS) floors.push((await floorDragCost(browser, VIEWPORT, box, floor, (i) => pathPoint(drag.start, i))).taskMsPerMove.toFixed(2));
+      add('drag floors, same run (ms/move): only listen / move one div / set one text node / a canvas drawn in a worker', floors.join(' / '), '', null);
 
       log('5,000 drag moves for the heap…');
       const heap = await measureHeap(f.page, f.cdp);
@@ -413,6 +438,8 @@ async function main(): Promise<void> {
   const lighthousePages = [
     { label: '', url, budgets: true },
     { label: ', embed page', url: `${url}embed.html#figure=arbitrary-axis`, budgets: false },
+    { label: ', the floor (a two-element page)', url: `${url}${FLOOR_PATH}`, budgets: false },
+    { label: ', the floor with COOP', url: `${url}${FLOOR_COOP_PATH}`, budgets: false },
   ];
   if (LH_RUNS > 0) {
     for (const target of lighthousePages) for (const preset of ['desktop', 'mobile'] as const) {

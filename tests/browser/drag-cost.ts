@@ -1,10 +1,10 @@
 // What a drag costs the main thread (CDP Performance.getMetrics around awaited CDP mouse moves), for the page tests
 // and `npm run bench:pages` alike, and the drag budget's peer, measured in the same browser in the same run: the
 // least any live WebGL figure does on a pointermove — one antialiased canvas the size of the figure's stage, cleared
-// in the next animation frame — and nothing else. On this 2-core machine with software GL that alone costs more
-// main-thread time per move than the issue's 2 ms (every frame of a WebGL canvas is a commit and a SwiftShader
-// composite that competes for the CPUs), so the page tests hold the figure to a ratio against this peer, and
-// TG_STRICT_TIMING=1 to the 2 ms itself.
+// in the next animation frame — and nothing else. On this 2-core machine with software GL that alone costs 1.8–4.0
+// ms of main-thread time per move, depending on the hour (every frame of a WebGL canvas is a commit and a SwiftShader
+// composite that competes for the CPUs), and moving one div per move costs more than the issue's 2 ms (the floors
+// below), so the page tests hold the figure to a ratio against this peer, and TG_STRICT_TIMING=1 to the 2 ms itself.
 import type { Browser, CDPSession, Page } from 'playwright-core';
 
 export interface DragCost {
@@ -152,12 +152,18 @@ window.__peerFrames = () => frames;
  * The peer's cost for the same drag: `path(i)` gives the i-th pointer position (1-based); moves 1..warm are not
  * counted, warm+1..warm+n are. Opens and closes its own page in `browser` with the given viewport.
  */
-export async function peerDragCost(browser: Browser, viewport: { width: number; height: number }, box: Box,
+export function peerDragCost(browser: Browser, viewport: { width: number; height: number }, box: Box,
   path: (i: number) => [number, number], n = 300, warm = 20): Promise<DragCost> {
+  return pageDragCost(browser, viewport, PEER_HTML(box), path, n, warm);
+}
+
+/** `html` (a page that defines window.__peerFrames(), sync or async) dragged along `path`, as for the peer. */
+async function pageDragCost(browser: Browser, viewport: { width: number; height: number }, html: string,
+  path: (i: number) => [number, number], n: number, warm: number): Promise<DragCost> {
   const context = await browser.newContext({ viewport });
   try {
     const page: Page = await context.newPage();
-    await page.setContent(PEER_HTML(box));
+    await page.setContent(html);
     const cdp = await context.newCDPSession(page);
     await cdp.send('Performance.enable');
     const mouse = rawMouse(cdp);
@@ -168,7 +174,7 @@ export async function peerDragCost(browser: Browser, viewport: { width: number; 
       for (let i = warm + 1; i <= warm + n; i++) await mouse.move(...path(i));
       await twoFrames(page);
     });
-    const frames = await page.evaluate(() => (window as unknown as { __peerFrames(): number }).__peerFrames());
+    const frames = await page.evaluate(() => (window as unknown as { __peerFrames(): number | Promise<number> }).__peerFrames());
     if (frames < n / 2) throw new Error(`the peer drew only ${frames} frames for ${n + warm} moves`);
     await mouse.up();
     return cost;
@@ -176,6 +182,56 @@ export async function peerDragCost(browser: Browser, viewport: { width: number; 
     await context.close();
   }
 }
+
+/**
+ * The floors of a drag on this machine: what the least a page can do on each pointermove costs the main thread, in
+ * the same browser and run as the figure. Each page has one element over the stage's box, with pointer capture:
+ *   - `listen`: a pointermove listener that asks for an animation frame and changes nothing (input alone);
+ *   - `moveDiv`: in that frame, moves one 20 × 20 px div (a transform): the least a figure's DOM can change;
+ *   - `setText`: in that frame, sets one text node (as a live number does);
+ *   - `workerCanvas`: a stage-sized WebGL canvas drawn by a worker (OffscreenCanvas) that is sent each move.
+ * The issue's 2 ms budget is for a figure that moves handles and labels and updates its numbers in the page on
+ * every move; `moveDiv` and `setText` show what one such change costs here on its own (2026-12-18: 2.2–3.8 and
+ * 3.2–5.2 ms a move, against 0.9–1.2 for `listen` and 1.3–1.5 for `workerCanvas`).
+ */
+export type Floor = 'listen' | 'moveDiv' | 'setText' | 'workerCanvas';
+
+export function floorDragCost(browser: Browser, viewport: { width: number; height: number }, box: Box, floor: Floor,
+  path: (i: number) => [number, number], n = 300, warm = 20): Promise<DragCost> {
+  return pageDragCost(browser, viewport, FLOOR_HTML(box, floor), path, n, warm);
+}
+
+const FLOOR_BODY: Record<Floor, string> = {
+  listen: '',
+  moveDiv: 'd.style.transform = `translate(${x - box.left}px, ${y - box.top}px)`;',
+  setText: 'd.firstChild.data = String(x);',
+  workerCanvas: '',
+};
+
+const FLOOR_HTML = (box: Box, floor: Floor) => `<!doctype html><html><body style="margin:0">
+<div id="c" style="position:absolute;left:${box.x}px;top:${box.y}px;width:${box.width}px;height:${box.height}px;touch-action:none"><span id="d" style="position:absolute;display:block;min-width:20px;height:20px;background:#c33">0</span></div>
+<script>
+const c = document.getElementById('c'), d = document.getElementById('d'), box = c.getBoundingClientRect();
+let raf = 0, frames = 0, x = 0, y = 0;
+c.addEventListener('pointerdown', (e) => c.setPointerCapture(e.pointerId));
+${floor === 'workerCanvas' ? `
+d.remove();
+const canvas = document.createElement('canvas');
+canvas.width = ${Math.round(box.width)}; canvas.height = ${Math.round(box.height)};
+canvas.style.cssText = 'width:100%;height:100%;display:block';
+c.append(canvas);
+const src = "let gl, frames = 0, raf = 0, last = 0; onmessage = (e) => { if (e.data.canvas) { gl = e.data.canvas.getContext('webgl2', { antialias: true, alpha: true }); return; } if (e.data === 'frames') { postMessage(frames); return; } last = e.data; if (raf) return; raf = requestAnimationFrame(() => { raf = 0; frames++; gl.clearColor(last % 1, 0.5, 0.5, 1); gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT); }); };";
+const worker = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })));
+const off = canvas.transferControlToOffscreen();
+worker.postMessage({ canvas: off }, [off]);
+c.addEventListener('pointermove', (e) => worker.postMessage(e.clientX));
+window.__peerFrames = () => new Promise((r) => { worker.onmessage = (e) => r(e.data); worker.postMessage('frames'); });` : `
+c.addEventListener('pointermove', (e) => {
+  x = e.clientX; y = e.clientY;
+  if (!raf) raf = requestAnimationFrame(() => { raf = 0; frames++; ${FLOOR_BODY[floor]} });
+});
+window.__peerFrames = () => frames;`}
+</script></body></html>`;
 
 /** How many times the peer's main-thread time per move a figure may take before `npm test` calls it a regression. */
 export const PEER_RATIO = 5;
