@@ -3,8 +3,8 @@
 // least any live WebGL figure does on a pointermove — one antialiased canvas the size of the figure's stage, cleared
 // in the next animation frame — and nothing else. On this 2-core machine with software GL that alone costs 1.8–4.0
 // ms of main-thread time per move, depending on the hour (every frame of a WebGL canvas is a commit and a SwiftShader
-// composite that competes for the CPUs), and moving one div per move costs more than the issue's 2 ms (the floors
-// below), so the page tests hold the figure to a ratio against this peer, and TG_STRICT_TIMING=1 to the 2 ms itself.
+// composite that competes for the CPUs), and moving one div per move 1.4–3.5 ms (the floors below), so the page
+// tests hold the figure to a ratio against this peer, and TG_STRICT_TIMING=1 to the 2 ms itself.
 import type { Browser, CDPSession, Page } from 'playwright-core';
 
 export interface DragCost {
@@ -191,8 +191,8 @@ async function pageDragCost(browser: Browser, viewport: { width: number; height:
  *   - `setText`: in that frame, sets one text node (as a live number does);
  *   - `workerCanvas`: a stage-sized WebGL canvas drawn by a worker (OffscreenCanvas) that is sent each move.
  * The issue's 2 ms budget is for a figure that moves handles and labels and updates its numbers in the page on
- * every move; `moveDiv` and `setText` show what one such change costs here on its own (2026-12-18: 2.2–3.8 and
- * 3.2–5.2 ms a move, against 0.9–1.2 for `listen` and 1.3–1.5 for `workerCanvas`).
+ * every move; `moveDiv` and `setText` show what one such change costs here on its own (2026-12-18: 1.4–3.8 and
+ * 2.0–5.2 ms a move, against 0.6–1.2 for `listen` and 1.3–1.5 for `workerCanvas`).
  */
 export type Floor = 'listen' | 'moveDiv' | 'setText' | 'workerCanvas';
 
