@@ -8,7 +8,8 @@
 //     Performance.getMetrics TaskDuration delta ÷ 300, and its CPU time, ThreadTime ÷ 300), the median time of one
 //     pointermove's handlers (performance.now around its dispatch), and the longest task (PerformanceObserver longtask);
 //     then, on the same moves in the same browser, the drag's peer and its floors (tests/browser/drag-cost.ts): what a
-//     page that only listens, moves one div, sets one text node, or has a worker draw its canvas costs per move here;
+//     page that only listens, moves one div, sets one text node, or has a worker draw its canvas (and rewrite 48
+//     numbers five times a second beside it) costs per move here;
 //   - JS heap growth over 5,000 drag moves (CDP HeapProfiler.collectGarbage + Runtime.getHeapUsage, after the first
 //     500 and after 5,000);
 //   - Lighthouse 12 (performance, accessibility, best practices, SEO) with the desktop and the mobile (default) presets,
@@ -47,7 +48,7 @@ const FLOOR_COOP_PATH = '__floor-coop.html';
 const FLOOR_PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><link rel="icon" href="data:,">
 <title>Floor</title><meta name="description" content="The least page: a heading and one sentence."></head>
 <body><main><h1>Floor</h1><p>A heading and one sentence, and nothing else: what any page costs this machine.</p></main></body></html>`;
-const FLOORS: Floor[] = ['listen', 'moveDiv', 'setText', 'workerCanvas'];
+const FLOORS: Floor[] = ['listen', 'moveDiv', 'setText', 'workerCanvas', 'workerPanel'];
 const log = (...a: unknown[]) => console.error('[bench:pages]', ...a); // progress on stderr, the table on stdout
 
 interface Fig extends HTMLElement {
@@ -421,7 +422,7 @@ async function main(): Promise<void> {
       const box = await stageBox(f.page, FIG);
       const floors: string[] = [];
       for (const floor of FLOORS) floors.push((await floorDragCost(browser, VIEWPORT, box, floor, (i) => pathPoint(drag.start, i))).taskMsPerMove.toFixed(2));
-      add('drag floors, same run (ms/move): only listen / move one div / set one text node / a canvas drawn in a worker', floors.join(' / '), '', null);
+      add('drag floors, same run (ms/move): only listen / move one div / set one text node / a canvas drawn in a worker / that and 48 numbers 5 times a second', floors.join(' / '), '', null);
 
       log('5,000 drag moves for the heap…');
       const heap = await measureHeap(f.page, f.cdp);

@@ -189,12 +189,14 @@ async function pageDragCost(browser: Browser, viewport: { width: number; height:
  *   - `listen`: a pointermove listener that asks for an animation frame and changes nothing (input alone);
  *   - `moveDiv`: in that frame, moves one 20 × 20 px div (a transform): the least a figure's DOM can change;
  *   - `setText`: in that frame, sets one text node (as a live number does);
- *   - `workerCanvas`: a stage-sized WebGL canvas drawn by a worker (OffscreenCanvas) that is sent each move.
+ *   - `workerCanvas`: a stage-sized WebGL canvas drawn by a worker (OffscreenCanvas) that is sent each move;
+ *   - `workerPanel`: that, and 48 numbers in the page rewritten five times a second, as the figures' panels are
+ *     during a drag: about the least a figure could cost with its scene, labels and handles drawn by a worker.
  * The issue's 2 ms budget is for a figure that moves handles and labels and updates its numbers in the page on
  * every move; `moveDiv` and `setText` show what one such change costs here on its own (2026-12-18: 1.4–3.8 and
  * 2.0–5.2 ms a move, against 0.6–1.2 for `listen` and 1.3–1.5 for `workerCanvas`).
  */
-export type Floor = 'listen' | 'moveDiv' | 'setText' | 'workerCanvas';
+export type Floor = 'listen' | 'moveDiv' | 'setText' | 'workerCanvas' | 'workerPanel';
 
 export function floorDragCost(browser: Browser, viewport: { width: number; height: number }, box: Box, floor: Floor,
   path: (i: number) => [number, number], n = 300, warm = 20): Promise<DragCost> {
@@ -206,6 +208,7 @@ const FLOOR_BODY: Record<Floor, string> = {
   moveDiv: 'd.style.transform = `translate(${x - box.left}px, ${y - box.top}px)`;',
   setText: 'd.firstChild.data = String(x);',
   workerCanvas: '',
+  workerPanel: '',
 };
 
 const FLOOR_HTML = (box: Box, floor: Floor) => `<!doctype html><html><body style="margin:0">
@@ -214,7 +217,7 @@ const FLOOR_HTML = (box: Box, floor: Floor) => `<!doctype html><html><body style
 const c = document.getElementById('c'), d = document.getElementById('d'), box = c.getBoundingClientRect();
 let raf = 0, frames = 0, x = 0, y = 0;
 c.addEventListener('pointerdown', (e) => c.setPointerCapture(e.pointerId));
-${floor === 'workerCanvas' ? `
+${floor === 'workerCanvas' || floor === 'workerPanel' ? `
 d.remove();
 const canvas = document.createElement('canvas');
 canvas.width = ${Math.round(box.width)}; canvas.height = ${Math.round(box.height)};
@@ -224,7 +227,20 @@ const src = "let gl, frames = 0, raf = 0, last = 0; onmessage = (e) => { if (e.d
 const worker = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })));
 const off = canvas.transferControlToOffscreen();
 worker.postMessage({ canvas: off }, [off]);
-c.addEventListener('pointermove', (e) => worker.postMessage(e.clientX));
+const cells = [];
+if (${floor === 'workerPanel'}) {
+  const panel = document.createElement('div');
+  panel.style.cssText = 'position:absolute;left:0;top:0;width:480px;font:13px monospace';
+  for (let i = 0; i < 48; i++) { const s = document.createElement('span'); s.style.cssText = 'display:inline-block;width:60px'; s.textContent = '0.000'; panel.append(s); cells.push(s.firstChild); }
+  c.append(panel);
+}
+let written = -Infinity;
+c.addEventListener('pointermove', (e) => {
+  worker.postMessage(e.clientX);
+  if (!cells.length || raf || performance.now() - written < 200) return;
+  written = performance.now();
+  raf = requestAnimationFrame(() => { raf = 0; for (let i = 0; i < cells.length; i++) cells[i].data = Math.sin(e.clientX + i).toFixed(3); });
+});
 window.__peerFrames = () => new Promise((r) => { worker.onmessage = (e) => r(e.data); worker.postMessage('frames'); });` : `
 c.addEventListener('pointermove', (e) => {
   x = e.clientX; y = e.clientY;
