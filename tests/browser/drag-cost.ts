@@ -196,20 +196,24 @@ async function pageDragCost(browser: Browser, viewport: { width: number; height:
  * every move; `moveDiv` and `setText` show what one such change costs here on its own (2026-12-18: 1.4–3.8 and
  * 2.0–5.2 ms a move, against 0.6–1.2 for `listen` and 1.3–1.5 for `workerCanvas`).
  */
-export type Floor = 'listen' | 'moveDiv' | 'setText' | 'workerCanvas' | 'workerPanel';
+type PageFloor = 'listen' | 'moveDiv' | 'setText';
+type WorkerFloor = 'workerCanvas' | 'workerPanel';
+export type Floor = PageFloor | WorkerFloor;
 
 export function floorDragCost(browser: Browser, viewport: { width: number; height: number }, box: Box, floor: Floor,
   path: (i: number) => [number, number], n = 300, warm = 20): Promise<DragCost> {
   return pageDragCost(browser, viewport, FLOOR_HTML(box, floor), path, n, warm);
 }
 
-const FLOOR_BODY: Record<Floor, string> = {
+/** What a page floor does in the frame after a move. */
+const FLOOR_BODY: Record<PageFloor, string> = {
   listen: '',
   moveDiv: 'd.style.transform = `translate(${x - box.left}px, ${y - box.top}px)`;',
   setText: 'd.firstChild.data = String(x);',
-  workerCanvas: '',
-  workerPanel: '',
 };
+/** How many numbers a worker floor rewrites in the page five times a second. */
+const FLOOR_NUMBERS: Record<WorkerFloor, number> = { workerCanvas: 0, workerPanel: 48 };
+const isWorkerFloor = (floor: Floor): floor is WorkerFloor => floor in FLOOR_NUMBERS;
 
 const FLOOR_HTML = (box: Box, floor: Floor) => `<!doctype html><html><body style="margin:0">
 <div id="c" style="position:absolute;left:${box.x}px;top:${box.y}px;width:${box.width}px;height:${box.height}px;touch-action:none"><span id="d" style="position:absolute;display:block;min-width:20px;height:20px;background:#c33">0</span></div>
@@ -217,7 +221,7 @@ const FLOOR_HTML = (box: Box, floor: Floor) => `<!doctype html><html><body style
 const c = document.getElementById('c'), d = document.getElementById('d'), box = c.getBoundingClientRect();
 let raf = 0, frames = 0, x = 0, y = 0;
 c.addEventListener('pointerdown', (e) => c.setPointerCapture(e.pointerId));
-${floor === 'workerCanvas' || floor === 'workerPanel' ? `
+${isWorkerFloor(floor) ? `
 d.remove();
 const canvas = document.createElement('canvas');
 canvas.width = ${Math.round(box.width)}; canvas.height = ${Math.round(box.height)};
@@ -228,10 +232,10 @@ const worker = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/java
 const off = canvas.transferControlToOffscreen();
 worker.postMessage({ canvas: off }, [off]);
 const cells = [];
-if (${floor === 'workerPanel'}) {
+if (${FLOOR_NUMBERS[floor]} > 0) {
   const panel = document.createElement('div');
   panel.style.cssText = 'position:absolute;left:0;top:0;width:480px;font:13px monospace';
-  for (let i = 0; i < 48; i++) { const s = document.createElement('span'); s.style.cssText = 'display:inline-block;width:60px'; s.textContent = '0.000'; panel.append(s); cells.push(s.firstChild); }
+  for (let i = 0; i < ${FLOOR_NUMBERS[floor]}; i++) { const s = document.createElement('span'); s.style.cssText = 'display:inline-block;width:60px'; s.textContent = '0.000'; panel.append(s); cells.push(s.firstChild); }
   c.append(panel);
 }
 let written = -Infinity;
