@@ -10,7 +10,7 @@ import type { ThemeName } from './palette.ts';
 import { applyPartial, formatField, parseField, quote, type AnyState, type Schema, type Vec3Value } from './schema.ts';
 import { STYLES } from './styles.ts';
 import { observeProximity, unobserveProximity } from './proximity.ts';
-import { warmGpu } from './gpu-warmup.ts';
+import { startDrawThread } from '../scenes/draw/port.ts';
 
 type FigureModule = { default: FigureDefinition };
 const FIGURE_MODULES = import.meta.glob<FigureModule>('../scenes/*/figure.ts');
@@ -155,6 +155,12 @@ export class TgFigure extends HTMLElement {
   /** Client coordinates of a draggable handle's centre ('axis', …), or null when the 3-D view is not live. */
   handlePosition(id: string): { x: number; y: number } | null {
     return this.mounted?.handlePosition(id) ?? null;
+  }
+
+  /** The labels drawn over the 3-D view in its last frame (text, box in client CSS px, lit): for tests and for
+   *  course tools that check what a figure shows. Empty when the view is not live. */
+  labelBoxes(): { text: string; left: number; top: number; width: number; height: number; lit: boolean }[] {
+    return this.mounted?.labelBoxes() ?? [];
   }
 
   // ── custom element lifecycle ─────────────────────────────────────────────────────────────────────────────
@@ -420,7 +426,7 @@ export class TgFigure extends HTMLElement {
       return this.loading;
     }
     this.setStatus('loading');
-    void warmGpu(); // in parallel with the module and three.js: WebGL's start-up off the main thread
+    startDrawThread(); // in parallel with the module and three.js: WebGL starts on the draw thread meanwhile
     this.loading = loader()
       .then((mod) => {
         const def = mod.default;
@@ -451,7 +457,7 @@ export class TgFigure extends HTMLElement {
     if (!def || this.mounted || !this.near || !this.connected) return;
     let runtime: typeof import('../scenes/runtime.ts');
     try {
-      [runtime] = await Promise.all([loadRuntime(), warmGpu()]);
+      runtime = await loadRuntime();
     } catch (error) {
       this.setStatus('still');
       this.setNotice(`The 3-D view could not load (${String((error as Error)?.message ?? error).slice(0, 120)}); the picture and the numbers still show the state.`);
@@ -474,6 +480,11 @@ export class TgFigure extends HTMLElement {
       restored: () => {
         this.setNotice('');
         void this.mountScene();
+      },
+      failed: (reason) => {
+        this.unmountScene();
+        this.setStatus('still');
+        this.setNotice(`No 3-D view: ${reason} The picture and the numbers below still show the state.`);
       },
     };
     const result = runtime.mountScene(def, host);

@@ -29,6 +29,8 @@ export const STYLES = `
 .still ::slotted(*) { display: none; }
 .still ::slotted(img), .still .own-still { display: block; width: 100%; height: 100%; object-fit: contain; }
 .stage.live .still { visibility: hidden; }
+.view { position: absolute; inset: 0; width: 100%; height: 100%; display: block; pointer-events: none; }
+.stage:not(.live) .view { visibility: hidden; }
 .overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; overflow: hidden; }
 .label { position: absolute; left: 0; top: 0; white-space: nowrap; pointer-events: none; will-change: transform;
   font: italic 700 15px/1 Georgia, "Times New Roman", serif; padding: 1px 3px; border-radius: 3px;
@@ -40,7 +42,9 @@ export const STYLES = `
   pointer-events: auto; touch-action: none; cursor: grab; outline: none; will-change: transform; }
 .handle::after { content: ""; position: absolute; inset: 10px; border-radius: 50%; border: 2px dashed transparent; }
 .handle:hover::after { border-color: var(--muted); }
-.handle:focus-visible::after, .handle.dragging::after { border: 3px solid var(--accent); inset: ${RING_INSET_PX}px; }
+.handle:focus-visible::after { border: 3px solid var(--accent); inset: ${RING_INSET_PX}px; }
+/* While a handle is dragged its element stays where the drag began; the draw thread draws the ring at the knob. */
+.handle.dragging::after { border-color: transparent; }
 .handle.dragging { cursor: grabbing; }
 .handle[hidden] { display: none; }
 .tools { position: absolute; top: 6px; right: 6px; z-index: 3; display: flex; gap: 4px; }

@@ -1,4 +1,4 @@
-// The figure kit: labelled axes, arrows, the unit sphere, a grid, the asymmetric "F", polylines and DOM labels.
+// The figure kit: labelled axes, arrows, the unit sphere, a grid, the asymmetric "F", polylines and labels.
 // Every placement matrix comes from src/math (frames, translations, scales) and goes through the adapter.
 import {
   AmbientLight,
@@ -27,6 +27,8 @@ import { frameMatrix, length, multiply, orthonormalFrame, scale, translation, un
 import type { Palette } from '../embed/palette.ts';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { applyMatrix, toVector3 } from './adapter.ts';
+import { measureLabel } from './draw/label-paint.ts';
+import type { LabelDraw, LabelRun } from './draw/protocol.ts';
 
 type ColorName = keyof Palette;
 
@@ -108,51 +110,161 @@ export class Arrow {
   }
 }
 
-/** A DOM label in the figure's overlay, placed each frame at the projection of `world`. */
+/** The labels' font (the `.label` rule of src/embed/styles.ts, whose look the draw thread reproduces). */
+export const LABEL_FONT = 'italic 700 15px/1 Georgia, "Times New Roman", serif';
+
+/**
+ * A label at the projection of `world`, drawn by the draw thread over the picture (src/scenes/draw/label-paint.ts):
+ * a letter in the theme colour `color` on a translucent backdrop. Nothing in the page moves when it does.
+ * Vector names are bold upright (the chapter's notation): 'v', "v′", 'v_yz' (subscript), 'y×v'; other text is as given.
+ */
 export class Label {
-  readonly el: HTMLElement;
   readonly world = new Vector3();
   visible = true;
-  /** Its size in CSS px, measured when it is shown with a text not measured yet (0 until then). */
+  /** Its size in CSS px, measured when its text or font changes. */
   width = 0;
   height = 0;
-  private measuredText: string | null = null;
-  private lastX = NaN;
-  private lastY = NaN;
-  private shownState = true;
+  private runs: LabelRun[] = [];
+  private fontValue: string | ((stageWidth: number) => string) = LABEL_FONT;
+  private resolvedFont = LABEL_FONT;
+  private measured = false;
+  /** No backdrop (a big sign standing on its own); padding and line pitch for multi-line labels. */
+  backdrop = true;
+  padX: number | undefined;
+  padY: number | undefined;
+  lineHeight: number | undefined;
+  private colorName: ColorName;
+  private lit = false;
+  /** Where the framework placed it this frame (CSS px, its centre), and whether it is shown there. */
+  private x = 0;
+  private y = 0;
+  private shown = false;
+  private readonly palette: Palette;
 
-  constructor(el: HTMLElement) {
-    this.el = el;
+  constructor(palette: Palette, text: string, color: ColorName) {
+    this.palette = palette;
+    this.colorName = color;
+    this.setText(text);
+  }
+
+  /** The label's text, in the notation above. */
+  setText(text: string): void {
+    this.setRuns(parseLabel(text));
+  }
+
+  /** The label's text as runs (e.g. an italic R then a bold x). */
+  setRuns(runs: LabelRun[]): void {
+    if (sameRuns(runs, this.runs)) return;
+    this.runs = runs;
+    this.measured = false;
+  }
+
+  get text(): string {
+    return this.runs.map((r) => r.text).join('');
+  }
+
+  /** A CSS font for this label instead of the labels' own, or one chosen by the stage's width (CSS px). */
+  set font(font: string | ((stageWidth: number) => string)) {
+    if (font === this.fontValue) return;
+    this.fontValue = font;
+    this.measured = false;
+  }
+
+  get font(): string {
+    return this.resolvedFont;
+  }
+
+  setColor(color: ColorName): void {
+    this.colorName = color;
+  }
+
+  /** A palette colour as CSS (for a run of its own colour). */
+  css(color: ColorName): string {
+    return this.palette[color];
   }
 
   setLit(lit: boolean): void {
-    this.el.classList.toggle('lit', lit);
+    this.lit = lit;
   }
 
-  /** Reads its size if it is shown and its text is new (some figures rewrite a label's text); call it before the
-   * frame writes to the DOM. */
-  measure(): void {
-    if (this.el.hidden) return;
-    const text = this.el.textContent;
-    if (text === this.measuredText) return;
-    this.measuredText = text;
-    this.width = this.el.offsetWidth;
-    this.height = this.el.offsetHeight;
+  /** Measures its size when its text or font changed (the framework calls it before the frame's layout). */
+  measure(stageWidth: number): void {
+    const font = typeof this.fontValue === 'function' ? this.fontValue(stageWidth) : this.fontValue;
+    if (this.measured && font === this.resolvedFont) return;
+    this.resolvedFont = font;
+    this.measured = true;
+    const size = this.text.trim() ? measureLabel(measuringContext(), this.runs, font, this.shape()) : { width: 0, height: 0 };
+    this.width = size.width;
+    this.height = size.height;
   }
 
   /** Called by the framework each frame. */
   place(x: number, y: number, inFront: boolean): void {
-    const show = this.visible && inFront;
-    if (show !== this.shownState) {
-      this.shownState = show;
-      this.el.hidden = !show;
-    }
-    if (!show) return;
-    if (Math.abs(x - this.lastX) < 0.25 && Math.abs(y - this.lastY) < 0.25) return;
-    this.lastX = x;
-    this.lastY = y;
-    this.el.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px) translate(-50%, -50%)`;
+    this.x = x;
+    this.y = y;
+    this.shown = this.visible && inFront && this.text.trim() !== '';
   }
+
+  /** Where and how it is drawn this frame; null when it is not shown. */
+  draw(): LabelDraw | null {
+    if (!this.shown) return null;
+    return {
+      x: this.x,
+      y: this.y,
+      runs: this.runs,
+      font: this.resolvedFont,
+      color: this.palette[this.colorName],
+      backdrop: this.backdrop ? withAlpha(this.palette.stage, 0.78) : null,
+      lit: this.lit ? this.palette.highlight : null,
+      ...this.shape(),
+    };
+  }
+
+  private shape(): { padX?: number; padY?: number; lineHeight?: number } {
+    const out: { padX?: number; padY?: number; lineHeight?: number } = {};
+    if (this.padX !== undefined) out.padX = this.padX;
+    if (this.padY !== undefined) out.padY = this.padY;
+    if (this.lineHeight !== undefined) out.lineHeight = this.lineHeight;
+    return out;
+  }
+
+  /** Its box on the stage this frame (CSS px), or null when it is not shown: for tests. */
+  box(): { text: string; left: number; top: number; width: number; height: number; lit: boolean } | null {
+    if (!this.shown) return null;
+    return { text: this.text, left: this.x - this.width / 2, top: this.y - this.height / 2, width: this.width, height: this.height, lit: this.lit };
+  }
+}
+
+function parseLabel(text: string): LabelRun[] {
+  const m = /^([a-z])(′?)(?:_(\w+))?$/.exec(text);
+  const cross = /^([a-z])×([a-z])$/.exec(text);
+  if (m) {
+    const runs: LabelRun[] = [{ text: m[1]!, bold: true }];
+    if (m[2]) runs.push({ text: m[2] });
+    if (m[3]) runs.push({ text: m[3], sub: true });
+    return runs;
+  }
+  if (cross) return [{ text: cross[1]!, bold: true }, { text: ' × ' }, { text: cross[2]!, bold: true }];
+  return [{ text }];
+}
+
+function sameRuns(a: readonly LabelRun[], b: readonly LabelRun[]): boolean {
+  return a.length === b.length && a.every((r, i) => {
+    const q = b[i]!;
+    return r.text === q.text && !!r.bold === !!q.bold && !!r.sub === !!q.sub && r.font === q.font && r.color === q.color && r.gap === q.gap && !!r.newline === !!q.newline;
+  });
+}
+
+/** `#rrggbb` with an alpha, as CSS rgba() (CSS's color-mix(in srgb, c 78%, transparent)). */
+function withAlpha(hex: string, alpha: number): string {
+  const n = parseInt(hex.slice(1), 16);
+  return `rgba(${(n >> 16) & 255}, ${(n >> 8) & 255}, ${n & 255}, ${alpha})`;
+}
+
+let measurer: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null = null;
+function measuringContext(): CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D {
+  measurer ??= typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1).getContext('2d')! : document.createElement('canvas').getContext('2d')!;
+  return measurer;
 }
 
 /** A line strip with a fixed-capacity buffer, rewritten in place (no allocation per update). */
@@ -368,23 +480,9 @@ export class Kit {
     return new Polyline(this, capacity, color, opacity);
   }
 
-  /** A DOM label (text in the theme colour `color`, AA contrast on the stage background). */
+  /** A label drawn at a point (text in the theme colour `color`, AA contrast on the stage background). */
   label(text: string, color: ColorName = 'fg'): Label {
-    const el = document.createElement('span');
-    el.className = 'label';
-    el.setAttribute('aria-hidden', 'true');
-    el.style.color = `var(--${color})`;
-    // Vector names are bold upright (the chapter's notation): 'v', "v′", 'v_yz' (subscript), 'y×v'.
-    const m = /^([a-z])(′?)(?:_(\w+))?$/.exec(text);
-    const cross = /^([a-z])×([a-z])$/.exec(text);
-    if (m) {
-      el.append(Object.assign(document.createElement('b'), { textContent: m[1] }), m[2]);
-      if (m[3]) el.append(Object.assign(document.createElement('sub'), { textContent: m[3] }));
-    } else if (cross) {
-      el.append(Object.assign(document.createElement('b'), { textContent: cross[1] }), ' × ', Object.assign(document.createElement('b'), { textContent: cross[2] }));
-    } else el.textContent = text;
-    this.overlay.append(el);
-    const label = new Label(el);
+    const label = new Label(this.palette, text, color);
     this.labels.push(label);
     return label;
   }
@@ -402,7 +500,6 @@ export class Kit {
   dispose(): void {
     for (const d of this.disposables) d.dispose();
     this.disposables.length = 0;
-    for (const l of this.labels) l.el.remove();
     this.labels.length = 0;
     this.arrows.length = 0;
   }

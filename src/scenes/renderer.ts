@@ -1,90 +1,137 @@
-// The page's ONE WebGLRenderer: a fixed, click-through canvas; each visible figure is drawn into its own scissor
-// rectangle (three.js manual, "multiple scenes"), on demand, with one requestAnimationFrame for all requests.
+// The page's one renderer. Its WebGL context lives on a draw thread (a worker, src/scenes/draw/worker.ts); each
+// figure has its own canvas in its stage, handed to that thread, and each frame the page flattens the figure's
+// three.js scene into draw items (src/scenes/draw/flatten.ts) and posts them. So the page's main thread never waits on
+// WebGL, and nothing in the page changes while a handle is dragged: the picture, the labels and the drag ring are all
+// drawn by the draw thread (measured: the drag's main-thread cost was 7–8 ms a move with the scene drawn here and the
+// labels as moving elements; README, "What the drag budget leaves room for here").
 //
-// The canvas covers the visible figures' stages, not the whole viewport (`canvasBox`): every frame of a WebGL canvas
-// resolves its antialiased buffer and composites all of it again, so its cost follows its area, and in software GL
-// (SwiftShader, a machine without a GPU) that is the main thread's cost of a drag too: the GPU process takes both
-// cores. The box is the union of the visible stages whole, so it keeps its size while the page scrolls (a figure's
-// stage does not change size) and only moves (a transform, no layout); past the viewport's size it is the viewport.
-import { WebGLRenderer, type Camera, type Scene } from 'three';
+// Drawing happens on demand (a figure asks, per view), one requestAnimationFrame for all (sending from the input
+// event itself, in a microtask, cost more: 3.4–3.9 against 2.3–2.7 ms a move). A figure scrolled out of
+// view is drawn when it comes back (its canvas scrolls with the page: scrolling draws nothing). Where no worker can
+// run (a script-tag embed on another origin, a CSP without workers, no OffscreenCanvas), the same draw code runs in
+// the page (src/scenes/draw/core.ts, called directly).
+import type { Camera, Scene } from 'three';
+import { Flattener } from './draw/flatten.ts';
+import { startDrawThread } from './draw/port.ts';
+import type { DrawStats, FromDraw, LabelDraw, RingDraw, ToDraw, ViewFrame } from './draw/protocol.ts';
 
 export interface RenderView {
-  /** The element whose box the view fills. */
+  /** The element whose box the view fills, and the canvas in it that shows the view (given to the draw thread). */
   readonly stage: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
   readonly scene: Scene;
   readonly camera: Camera;
-  /** Called each frame the view is drawn, with its CSS size, before rendering (update the camera, the overlay). */
+  /** Called each frame the view is drawn, with its CSS size, before flattening (update the camera, the overlay). */
   beforeRender(width: number, height: number): void;
+  /** The labels and rings to draw over the picture this frame (after beforeRender). */
+  overlay(labels: LabelDraw[], rings: RingDraw[]): void;
   /** Context lost: stop drawing, show the still (and ask whenRestored() to be told when it is back). */
   lost(): void;
+  /** No context can be made at all: show the still and say why. */
+  failed(reason: string): void;
 }
 
+interface ViewState {
+  id: number;
+  dirty: boolean;
+  visible: boolean;
+  width: number;
+  height: number;
+  observer: ResizeObserver;
+}
+
+const NO_WEBGL = 'this browser could not start WebGL (it may be turned off, or the graphics driver is blocked).';
+
 class SharedRenderer {
-  readonly canvas: HTMLCanvasElement;
-  readonly gl: WebGLRenderer;
-  private readonly views = new Set<RenderView>();
+  private readonly views = new Map<RenderView, ViewState>();
   private readonly restoreWaiters = new Set<() => void>();
+  private readonly flattener = new Flattener();
+  private readonly statsWaiters: ((s: DrawStats) => void)[] = [];
+  private readonly visibility: IntersectionObserver;
+  private readonly port = startDrawThread();
   private raf = 0;
+  private nextView = 1;
   private isLost = false;
-  /** The drawing buffer's size in device pixels and the canvas's place in the viewport (CSS px). */
-  private bufferWidth = 0;
-  private bufferHeight = 0;
-  private left = NaN;
-  private top = NaN;
-  private cssWidth = 0;
-  private cssHeight = 0;
-  private drewLastFrame = false;
-  private readonly visible: RenderView[] = [];
-  private readonly rects: DOMRect[] = [];
-  /** Frames drawn (tests and benches read it). */
+  failure: string | null = null;
+  /** Frames posted (tests and benches read it). */
   frames = 0;
 
   constructor() {
-    const canvas = document.createElement('canvas');
-    canvas.setAttribute('aria-hidden', 'true');
-    canvas.dataset.tgRenderer = '';
-    const s = canvas.style;
-    s.position = 'fixed';
-    s.left = '0';
-    s.top = '0';
-    s.width = '0';
-    s.height = '0';
-    s.pointerEvents = 'none';
-    s.zIndex = '1';
-    s.display = 'block';
-    s.margin = '0';
-    s.padding = '0';
-    s.border = '0';
-    s.background = 'transparent';
-    this.canvas = canvas;
-    // Throws when WebGL is unavailable; getSharedRenderer() turns that into a reason. Its main-thread cost is kept as the
-    // performance measure 'tg:webgl-start' (read by the page tests and the bench; see src/embed/gpu-warmup.ts).
-    const started = performance.now();
-    this.gl = new WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'low-power' });
-    try {
-      performance.measure('tg:webgl-start', { start: started, end: performance.now() });
-    } catch {
-      // a browser without User Timing Level 3: nothing to record
+    this.visibility = new IntersectionObserver((entries) => {
+      let any = false;
+      for (const e of entries) {
+        for (const [view, st] of this.views) {
+          if (view.stage !== e.target) continue;
+          st.visible = e.isIntersecting;
+          any ||= st.visible && st.dirty;
+        }
+      }
+      if (any) this.schedule();
+    });
+    this.port.listen((msg) => this.onMessage(msg));
+  }
+
+  private post(msg: ToDraw, transfer: Transferable[] = []): void {
+    this.port.post(msg, transfer);
+  }
+
+  private onMessage(msg: FromDraw): void {
+    if (msg.type === 'failed') this.fail(msg.reason || NO_WEBGL);
+    else if (msg.type === 'lost') {
+      this.isLost = true;
+      if (this.raf) cancelAnimationFrame(this.raf);
+      this.raf = 0;
+      for (const view of [...this.views.keys()]) view.lost();
+    } else if (msg.type === 'restored') {
+      this.isLost = false;
+      const waiters = [...this.restoreWaiters];
+      this.restoreWaiters.clear();
+      for (const cb of waiters) cb();
+      this.request();
+    } else if (msg.type === 'stats') {
+      const { type: _, ...stats } = msg;
+      for (const cb of this.statsWaiters.splice(0)) cb(stats);
     }
-    this.gl.setPixelRatio(1); // sizes and rectangles are given in device pixels (canvasBox)
-    this.gl.setClearColor(0x000000, 0);
-    this.gl.autoClear = false;
-    document.body.append(canvas);
-    canvas.addEventListener('webglcontextlost', this.onLost, false);
-    canvas.addEventListener('webglcontextrestored', this.onRestored, false);
-    addEventListener('scroll', this.request, { passive: true, capture: true });
-    addEventListener('resize', this.request, { passive: true });
-    new ResizeObserver(this.request).observe(document.documentElement);
+  }
+
+  private fail(reason: string): void {
+    this.failure = reason;
+    failure = reason;
+    for (const view of [...this.views.keys()]) view.failed(reason);
   }
 
   add(view: RenderView): void {
-    this.views.add(view);
-    this.request();
+    if (this.failure) {
+      const reason = this.failure;
+      queueMicrotask(() => view.failed(reason));
+      return;
+    }
+    const id = this.nextView++;
+    const observer = new ResizeObserver((entries) => {
+      const r = entries[entries.length - 1]!.contentRect;
+      if (r.width === st.width && r.height === st.height) return;
+      st.width = r.width;
+      st.height = r.height;
+      this.request(view);
+    });
+    const st: ViewState = { id, dirty: true, visible: false, width: 0, height: 0, observer };
+    this.views.set(view, st);
+    const canvas = view.canvas;
+    if (this.port.inWorker) {
+      const off = canvas.transferControlToOffscreen();
+      this.post({ type: 'view', id, canvas: off }, [off]);
+    } else this.post({ type: 'view', id, canvas });
+    observer.observe(view.stage);
+    this.visibility.observe(view.stage);
   }
 
   remove(view: RenderView): void {
+    const st = this.views.get(view);
+    if (!st) return;
     this.views.delete(view);
-    this.request(); // clear its rectangle
+    st.observer.disconnect();
+    this.visibility.unobserve(view.stage);
+    this.post({ type: 'drop-view', id: st.id });
   }
 
   /** Calls `cb` once, when a lost context comes back. */
@@ -96,115 +143,63 @@ class SharedRenderer {
     return this.isLost;
   }
 
-  /** Coalesces every request (state changes, scroll, resize, camera moves) into one frame. */
-  readonly request = (): void => {
-    if (!this.raf) this.raf = requestAnimationFrame(this.frame);
+  /** Asks for `view` to be drawn (all views when none is given) in the next frame; requests are coalesced. */
+  readonly request = (view?: RenderView): void => {
+    if (view) {
+      const st = this.views.get(view);
+      if (st) st.dirty = true;
+    } else for (const st of this.views.values()) st.dirty = true;
+    this.schedule();
   };
+
+  private schedule(): void {
+    if (!this.raf && !this.isLost && !this.failure) this.raf = requestAnimationFrame(this.frame);
+  }
 
   private readonly frame = (): void => {
     this.raf = 0;
-    if (this.isLost) return;
-    const gl = this.gl;
-    const root = document.documentElement;
-    const vw = root.clientWidth;
-    const vh = root.clientHeight;
+    if (this.isLost || this.failure) return;
     const pr = Math.min(window.devicePixelRatio || 1, 2);
-    // Read every rectangle before any view writes to the DOM (labels, handles): one style/layout pass, not one per view.
-    let n = 0;
-    for (const view of this.views) {
-      const r = view.stage.getBoundingClientRect();
-      if (r.width < 1 || r.height < 1 || r.bottom <= 0 || r.top >= vh || r.right <= 0 || r.left >= vw) continue;
-      this.visible[n] = view;
-      this.rects[n++] = r;
+    const frames: ViewFrame[] = [];
+    const transfer: Transferable[] = [];
+    for (const [view, st] of this.views) {
+      if (!st.dirty || !st.visible || st.width < 1 || st.height < 1) continue;
+      st.dirty = false;
+      view.beforeRender(st.width, st.height);
+      const flat = this.flattener.flatten(view.scene, view.camera);
+      const labels: LabelDraw[] = [], rings: RingDraw[] = [];
+      view.overlay(labels, rings);
+      frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, ...flat, labels, rings });
+      transfer.push(flat.matrices.buffer);
     }
-    if (n) {
-      const box = canvasBox(this.rects, n, vw, vh, pr);
-      this.place(box, pr);
-      // The drawing buffer is not preserved (the browser clears it after each composite), so every visible view is
-      // drawn every frame; each view clears only its own scissor rectangle (a full-canvas clear is wasted work).
-      gl.setScissorTest(true);
-      for (let i = 0; i < n; i++) {
-        const view = this.visible[i]!, r = this.rects[i]!;
-        const x = (r.left - box.left) * pr;
-        const y = (box.top + box.height - r.bottom) * pr;
-        gl.setViewport(x, y, r.width * pr, r.height * pr);
-        gl.setScissor(x, y, r.width * pr, r.height * pr);
-        view.beforeRender(r.width, r.height);
-        gl.clear(true, true, false);
-        gl.render(view.scene, view.camera);
-      }
-      gl.setScissorTest(false);
-    } else if (this.drewLastFrame) {
-      // A frame that draws nothing leaves the last image on screen: present an empty one once (figures scrolled away).
-      gl.clear(true, true, false);
-    }
-    this.drewLastFrame = n > 0;
-    this.visible.length = this.rects.length = 0;
-    this.frames++;
+    const { geometries, drop } = this.flattener.take();
+    if (!frames.length && !geometries.length && !drop.length) return;
+    this.post({ type: 'frame', geometries, drop, views: frames }, transfer);
+    if (frames.length) this.frames++;
   };
 
-  /** Sizes the drawing buffer and moves the canvas to `box`, writing only what changed. */
-  private place(box: CanvasBox, pr: number): void {
-    const bw = Math.round(box.width * pr), bh = Math.round(box.height * pr);
-    if (bw !== this.bufferWidth || bh !== this.bufferHeight) {
-      this.bufferWidth = bw;
-      this.bufferHeight = bh;
-      this.gl.setSize(bw, bh, false);
-    }
-    const s = this.canvas.style;
-    if (box.width !== this.cssWidth || box.height !== this.cssHeight) {
-      this.cssWidth = box.width;
-      this.cssHeight = box.height;
-      s.width = `${box.width}px`;
-      s.height = `${box.height}px`;
-    }
-    if (box.left !== this.left || box.top !== this.top) {
-      this.left = box.left;
-      this.top = box.top;
-      s.transform = `translate(${box.left}px, ${box.top}px)`;
-    }
+  /** Whether the draw thread is a worker (false: the draw code runs in the page, whose main thread then holds the
+   *  context; a script-tag embed on another origin, say). */
+  get inWorker(): boolean {
+    return this.port.inWorker;
   }
 
-  private readonly onLost = (event: Event): void => {
-    event.preventDefault(); // tells the browser we will handle restoration (three does this too)
-    this.isLost = true;
-    if (this.raf) cancelAnimationFrame(this.raf);
-    this.raf = 0;
-    for (const view of [...this.views]) view.lost();
-  };
-
-  private readonly onRestored = (): void => {
-    this.isLost = false;
-    this.bufferWidth = this.bufferHeight = 0; // force setSize
-    const waiters = [...this.restoreWaiters];
-    this.restoreWaiters.clear();
-    for (const cb of waiters) cb();
-    this.request();
-  };
-}
-
-export interface CanvasBox { left: number; top: number; width: number; height: number }
-
-/**
- * Where the shared canvas goes for the first `n` of `rects` (the visible stages, in viewport CSS px): their union,
- * whole, its corner on the device-pixel grid (`pr` device pixels per CSS px) and its size one device pixel over the
- * union's, rounded up. The size depends on the union's size only, so it stays the same while the page scrolls, by
- * any amount, fractions of a pixel included (a new size reallocates the drawing buffers). When that box is wider or
- * taller than the viewport (`vw` × `vh`), or there is no rectangle, the box is the viewport.
- */
-export function canvasBox(rects: readonly { left: number; top: number; right: number; bottom: number }[], n: number,
-  vw: number, vh: number, pr: number): CanvasBox {
-  let l = Infinity, t = Infinity, r = -Infinity, b = -Infinity;
-  for (let i = 0; i < n; i++) {
-    const q = rects[i]!;
-    l = Math.min(l, q.left);
-    t = Math.min(t, q.top);
-    r = Math.max(r, q.right);
-    b = Math.max(b, q.bottom);
+  /** Tests and benches: what the draw thread has done. */
+  stats(): Promise<DrawStats> {
+    return new Promise((resolve) => {
+      this.statsWaiters.push(resolve);
+      this.post({ type: 'stats' });
+    });
   }
-  const width = (Math.ceil((r - l) * pr) + 1) / pr, height = (Math.ceil((b - t) * pr) + 1) / pr;
-  if (!(n > 0) || width > vw || height > vh) return { left: 0, top: 0, width: vw, height: vh };
-  return { left: Math.floor(l * pr) / pr, top: Math.floor(t * pr) / pr, width, height };
+
+  /** Tests: lose the WebGL context (WEBGL_lose_context), and restore it. */
+  loseContext(): void {
+    this.post({ type: 'lose' });
+  }
+
+  restoreContext(): void {
+    this.post({ type: 'restore' });
+  }
 }
 
 let shared: SharedRenderer | null = null;
@@ -212,18 +207,12 @@ let failure: string | null = null;
 
 /** The page's renderer, created on first use; or the reason there can be none. */
 export function getSharedRenderer(): SharedRenderer | { error: string } {
-  if (shared) return shared;
   if (failure) return { error: failure };
-  try {
-    shared = new SharedRenderer();
-    (globalThis as { __tgRenderer?: SharedRenderer }).__tgRenderer = shared;
-    return shared;
-  } catch (error) {
-    failure = /webgl/i.test(String(error))
-      ? 'this browser could not start WebGL (it may be turned off, or the graphics driver is blocked).'
-      : `the 3-D renderer failed to start (${String((error as Error)?.message ?? error).slice(0, 100)}).`;
-    return { error: failure };
-  }
+  if (shared) return shared;
+  shared = new SharedRenderer();
+  (globalThis as { __tgRenderer?: SharedRenderer }).__tgRenderer = shared;
+  // The draw thread may have said already that it has no WebGL (its early messages are heard in the constructor).
+  return failure ? { error: failure } : shared;
 }
 
 export type { SharedRenderer };

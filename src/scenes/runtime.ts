@@ -21,6 +21,8 @@ export interface SceneHost {
   highlight(key: string | null): void;
   /** The WebGL context was lost: show the still. */
   lost(): void;
+  /** No WebGL context can be made: show the still and say why. */
+  failed(reason: string): void;
   /** It is back: build again. */
   restored(): void;
 }
@@ -29,8 +31,12 @@ export interface MountedScene {
   update(state: AnyState, derived: unknown): void;
   highlight(key: string | null): void;
   handlePosition(id: string): { x: number; y: number } | null;
+  /** The labels drawn in the last frame, boxes in client coordinates (CSS px). */
+  labelBoxes(): DrawnLabel[];
   dispose(): void;
 }
+
+export interface DrawnLabel { text: string; left: number; top: number; width: number; height: number; lit: boolean }
 
 const DEG = Math.PI / 180;
 const SNAP = 3 * DEG; // drags within 3° of a handle's snap direction land exactly on it
@@ -61,7 +67,13 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
 
   const palette = PALETTES[host.theme];
   const kit = new Kit(palette, host.overlay);
-  const requestRender = shared.request;
+  // The view's canvas: under the overlay (handles, tools), over the still; the draw thread draws into it.
+  const canvas = document.createElement('canvas');
+  canvas.setAttribute('aria-hidden', 'true');
+  canvas.className = 'view';
+  host.stage.insertBefore(canvas, host.overlay);
+  let view: RenderView | null = null;
+  const requestRender = () => shared.request(view ?? undefined);
   const ctx: SceneContext<AnyState> = {
     kit,
     theme: host.theme,
@@ -143,13 +155,13 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   const box = (i: number) => (boxes[i] ??= { x: 0, y: 0, w: 0, h: 0 });
   const syncOverlay = (w: number, h: number) => {
     const labels = kit.labels;
-    for (const l of labels) l.measure(); // reads first: then this frame's writes below force no style pass
+    for (const l of labels) l.measure(w);
     let k = 0;
     for (const hd of handles) {
       project(hd.world, _v1, w, h);
       hd.x = _v1.x;
       hd.y = _v1.y;
-      if (hd.el.classList.contains('dragging') || hd.el.matches(':focus-visible')) {
+      if (hd === dragged() || hd.el.matches(':focus-visible')) {
         const b = box(k++);
         b.x = hd.x;
         b.y = hd.y;
@@ -170,7 +182,10 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     keepInside(boxes, k, k + labels.length, bounds);
     separateLabels(boxes, k + labels.length, undefined, bounds);
     for (let i = 0; i < labels.length; i++) labels[i]!.place(boxes[k + i]!.x, boxes[k + i]!.y, fronts[i]!);
+    // A handle being dragged keeps its element where the drag began (the pointer is captured; moving the element
+    // would change the page on every move): the draw thread draws its ring at the knob instead.
     for (const hd of handles) {
+      if (hd === dragged()) continue;
       if (Math.abs(hd.x - hd.lastX) < 0.25 && Math.abs(hd.y - hd.lastY) < 0.25) continue;
       hd.lastX = hd.x;
       hd.lastY = hd.y;
@@ -178,23 +193,37 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     }
   };
 
-  const view: RenderView = {
+  const ring = { radius: RING / 2, width: 3, color: palette.accent };
+  view = {
     stage: host.stage,
+    canvas,
     scene: fs.scene,
     camera,
     beforeRender(w, h) {
       setAspect(w, h);
       syncOverlay(w, h);
     },
+    overlay(labels, rings) {
+      for (const l of kit.labels) {
+        const d = l.draw();
+        if (d) labels.push(d);
+      }
+      const hd = dragged();
+      if (hd) rings.push({ x: hd.x, y: hd.y, ...ring });
+    },
     lost() {
       shared.whenRestored(host.restored);
       host.lost();
+    },
+    failed(reason) {
+      host.failed(reason);
     },
   };
 
   // ── pointer input ──────────────────────────────────────────────────────────────────────────────────────
   let drag: { kind: 'handle'; h: HandleRuntime; id: number; rect: DOMRect } | { kind: 'orbit'; id: number; x: number; y: number } | null = null;
   let hoverKey: string | null = null;
+  const dragged = () => (drag?.kind === 'handle' ? drag.h : null);
   const coarse = typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
   let orbitOn = false;
   let orbitButton: HTMLButtonElement | null = null;
@@ -298,6 +327,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       h.el.classList.add('dragging');
       h.el.focus({ preventScroll: true });
       drag = { kind: 'handle', h, id: e.pointerId, rect: host.stage.getBoundingClientRect() };
+      requestRender(); // the ring
       return;
     }
     if (target !== host.stage && !host.overlay.contains(target)) return; // a tool button
@@ -331,8 +361,10 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
 
   const endDrag = (e: PointerEvent) => {
     if (!drag || e.pointerId !== drag.id) return;
+    const wasHandle = drag.kind === 'handle';
     if (drag.kind === 'handle') drag.h.el.classList.remove('dragging');
     drag = null;
+    if (wasHandle) requestRender(); // its element goes to the knob, and the drawn ring goes
   };
 
   const onPointerLeave = () => {
@@ -351,6 +383,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   stage.addEventListener('pointerleave', onPointerLeave);
 
   shared.add(view);
+  const theView = view;
 
   return {
     update(state, derived) {
@@ -363,6 +396,15 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       fs.highlight?.(key);
       requestRender();
     },
+    labelBoxes() {
+      const rect = stage.getBoundingClientRect();
+      const out: DrawnLabel[] = [];
+      for (const l of kit.labels) {
+        const b = l.box();
+        if (b) out.push({ ...b, left: rect.left + b.left, top: rect.top + b.top });
+      }
+      return out;
+    },
     handlePosition(id) {
       const h = handles.find((x) => x.spec.id === id);
       if (!h) return null;
@@ -372,7 +414,8 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       return { x: rect.left + _v1.x, y: rect.top + _v1.y };
     },
     dispose() {
-      shared.remove(view);
+      shared.remove(theView);
+      canvas.remove();
       stage.removeEventListener('pointerdown', onPointerDown);
       stage.removeEventListener('pointermove', onPointerMove);
       stage.removeEventListener('pointerup', endDrag);

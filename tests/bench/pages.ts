@@ -28,7 +28,7 @@ import { cpus, loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
-import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, readWebglStart, scrollThrough, type WebglStart } from '../browser/harness.ts';
+import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, drawStats, gotoPage, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { COOP, startStaticServer } from '../browser/server.ts';
 import { dragThenPeer, floorDragCost, PEER_RATIO, stageBox, twoFrames, type AxisDrag, type Floor } from '../browser/drag-cost.ts';
 
@@ -106,7 +106,8 @@ interface PageLoad {
   gl: { created: number; lost: number };
   cls: number;
   shifts: number;
-  webgl: WebglStart;
+  /** The draw thread's report (contexts it made and lost). */
+  draw: { created: number; lost: number; frames: number };
   statuses: Record<string, string>;
 }
 
@@ -142,9 +143,9 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
     const w = window as unknown as { __gl: { created: number; lost: number }; __cls: number; __shifts: number };
     return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts };
   });
-  const webgl = await readWebglStart(page);
+  const draw = await drawStats(page);
   await context.close();
-  return { first, all: [...loaded], ...r, webgl, statuses };
+  return { first, all: [...loaded], ...r, draw, statuses };
 }
 
 // ── the drag ────────────────────────────────────────────────────────────────────────────────────────────────
@@ -402,8 +403,8 @@ async function main(): Promise<void> {
       add('fonts, first screen / all', `${kb(sum(load.first, 'font'))} / ${kb(sum(load.all, 'font'))} (${load.first.filter((x) => x.kind === 'font').length} / ${load.all.filter((x) => x.kind === 'font').length} files)`, '', null);
       add('HTML, gzip', kb(sum(load.first, 'html')), '', null);
       add('images (stills), first screen / all', `${kb(sum(load.first, 'image'))} / ${kb(sum(load.all, 'image'))}`, '', null);
-      add('WebGL contexts created / lost (full scroll)', `${load.gl.created} / ${load.gl.lost}`, '1 / 0', load.gl.created === 1 && load.gl.lost === 0);
-      add('WebGL start on the main thread (getContext + three\'s setup), after the worker warm-up', `${load.webgl.startMs.toFixed(0)} ms (the worker: ${load.webgl.warmMs.toFixed(0)} ms, ${load.webgl.warmed ? 'context made' : 'no context'})`, '', null);
+      const created = load.gl.created + load.draw.created, lost = load.gl.lost + load.draw.lost;
+      add('WebGL contexts created / lost (full scroll; main thread + draw thread)', `${created} / ${lost} (main thread ${load.gl.created})`, '1 / 0', created === 1 && lost === 0);
       add('cumulative layout shift (full scroll)', `${load.cls.toFixed(4)} (${load.shifts} shifts)`, '0.00', Number(load.cls.toFixed(2)) === 0);
       notes.push(`figures after the scroll: ${Object.entries(load.statuses).map(([k, v]) => `${k} ${v}`).join(', ')}`);
     });

@@ -27,10 +27,10 @@ const DEPTHS = () => {
   type M = { elements: number[] };
   type Obj = { visible: boolean; parent: Obj | null; children: Obj[]; name: string; type: string; matrixWorld: M; isMesh?: boolean; isLine?: boolean; isPoints?: boolean;
     geometry?: { attributes: { position?: { array: ArrayLike<number>; itemSize: number; count: number } }; drawRange: { start: number; count: number } } };
-  const r = (globalThis as unknown as { __tgRenderer?: { views: Set<{ scene: Obj; camera: Obj & { near: number; far: number; matrixWorldInverse: M; projectionMatrix: M } }> } }).__tgRenderer;
+  const r = (globalThis as unknown as { __tgRenderer?: { views: Map<{ scene: Obj; camera: Obj & { near: number; far: number; matrixWorldInverse: M; projectionMatrix: M } }, unknown> } }).__tgRenderer;
   if (!r) return null;
   const out: Array<{ what: string; depth: number; near: number; far: number }> = [];
-  for (const view of r.views) {
+  for (const view of r.views.keys()) {
     const cam = view.camera;
     const shown = (o: Obj | null): boolean => !o || (o.visible && shown(o.parent));
     const walk = (o: Obj) => {

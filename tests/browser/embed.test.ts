@@ -8,7 +8,7 @@ import type { Browser, BrowserContext, BrowserContextOptions, Frame, Page } from
 import { afterAll, beforeAll, describe, expect, inject, it, vi } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { SCHEMAS } from '../../src/scenes/schemas.ts';
-import { COUNT_WEBGL_CONTEXTS, gotoPage, timeLimit } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, drawStats, gotoPage, timeLimit } from './harness.ts';
 import { useBrowser } from './use-browser.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
@@ -211,10 +211,19 @@ describe('a course page on another origin: two figures by script tag, one by ifr
     expect(w.dialogs).toEqual([]);
   });
 
-  it('the host page has ONE WebGL context (and one canvas) for its two script figures', async () => {
-    const gl = await page.evaluate(() => (window as unknown as { __gl: { created: number } }).__gl.created);
-    expect(gl).toBe(1);
-    expect(await page.evaluate(() => document.querySelectorAll('canvas').length)).toBe(1);
+  it('the host page has ONE WebGL context for its two script figures (each figure has its own canvas)', async () => {
+    // A script from another origin cannot start a worker: the draw code then runs in the page, so the one context
+    // is on the main thread (where the init script counts it too).
+    const main = await page.evaluate(() => (window as unknown as { __gl: { created: number } }).__gl.created);
+    const inWorker = await page.evaluate(() => (window as unknown as { __tgRenderer: { inWorker: boolean } }).__tgRenderer.inWorker);
+    const draw = await drawStats(page);
+    expect(draw.created).toBe(1);
+    expect(main).toBe(inWorker ? 0 : 1);
+    expect(await page.evaluate(() => document.querySelectorAll('canvas').length)).toBe(0);
+    // A figure's scene (and its canvas) is there while the figure is near the viewport: one canvas per live figure.
+    const figs = await page.evaluate(() => [...document.querySelectorAll('tg-figure')].map((f) => [(f as HTMLElement & { status: string }).status === 'live' ? 1 : 0, f.shadowRoot!.querySelectorAll('canvas').length]));
+    expect(figs.map(([, c]) => c)).toEqual(figs.map(([live]) => live));
+    expect(figs.some(([live]) => live), 'a figure is live').toBe(true);
   });
 
   it('theme: "dark" on one figure; "auto" (no attribute) follows the host page’s colour scheme', async () => {
@@ -226,7 +235,7 @@ describe('a course page on another origin: two figures by script tag, one by ifr
     expect(await theme('#script-b')).toBe('dark');
     await page.evaluate(() => (document.documentElement.style.colorScheme = 'light'));
     await expect.poll(() => theme('#script-a')).toBe('light');
-    expect(await page.evaluate(() => (window as unknown as { __gl: { created: number } }).__gl.created)).toBe(1);
+    expect((await drawStats(page)).created).toBe(1);
   });
 
   it('the iframe posts tg:resize and lti.frameResize on load and when its size changes; the host follows it', async () => {

@@ -6,7 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/embed/figure-names.ts';
 import { frameMatrix, isSpecialOrthogonal, orthonormalFrame, type Vec3 } from '../../src/math/index.ts';
-import { COUNT_WEBGL_CONTEXTS, gotoPage, launchChromium, openPage, readWebglStart, scrollThrough, timeLimit, type WatchedPage } from './harness.ts';
+import { COUNT_WEBGL_CONTEXTS, drawStats, gotoPage, launchChromium, openPage, scrollThrough, type WatchedPage } from './harness.ts';
 import { useBrowser } from './use-browser.ts';
 
 const SHOTS = resolve(import.meta.dirname, 'screenshots');
@@ -82,9 +82,19 @@ describe('figures on the chapter page', () => {
     await scrollThrough(page);
     await page.evaluate(() => window.scrollTo(0, 0));
     await scrollThrough(page, 60);
+    // The page's main thread makes no WebGL context; the draw thread made one and kept it.
     const gl = await page.evaluate(() => (window as unknown as { __gl: { created: number; lost: number } }).__gl);
-    expect(gl).toEqual({ created: 1, lost: 0 });
-    expect(await page.locator('canvas').count()).toBe(1);
+    expect(gl).toEqual({ created: 0, lost: 0 });
+    const drawn = await drawStats(page);
+    expect([drawn.created, drawn.lost]).toEqual([1, 0]);
+    expect(drawn.frames).toBeGreaterThan(0);
+    // Each built figure has its own canvas in its stage (the draw thread's picture of it), and there is no other.
+    const canvases = await page.evaluate(() => {
+      const figs = [...document.querySelectorAll('tg-figure')] as (HTMLElement & { status: string })[];
+      return { outside: document.querySelectorAll('canvas').length, live: figs.filter((f) => f.status === 'live').length, inFigures: figs.reduce((n, f) => n + f.shadowRoot!.querySelectorAll('canvas.view').length, 0) };
+    });
+    expect(canvases.outside).toBe(0);
+    expect(canvases.inFigures).toBe(canvases.live);
     expect(watched.problems).toEqual([]);
   });
 
@@ -169,18 +179,13 @@ describe('figures on the chapter page', () => {
 
   it('a lost WebGL context shows the stills, and the figures come back when it is restored', async () => {
     const sel = 'tg-figure[name="arbitrary-axis"]';
-    await page.evaluate(() => {
-      const r = (window as unknown as { __tgRenderer: { gl: { getContext(): WebGL2RenderingContext } } }).__tgRenderer;
-      (window as unknown as { __lose: WEBGL_lose_context }).__lose = r.gl.getContext().getExtension('WEBGL_lose_context')!;
-      (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
-    });
+    await page.evaluate(() => (window as unknown as { __tgRenderer: { loseContext(): void } }).__tgRenderer.loseContext());
     await page.waitForFunction((s) => (document.querySelector(s) as Fig).status === 'still', sel);
-    await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+    await page.evaluate(() => (window as unknown as { __tgRenderer: { restoreContext(): void } }).__tgRenderer.restoreContext());
     await page.waitForFunction((s) => (document.querySelector(s) as Fig).status === 'live', sel, { timeout: 10_000 });
-    const gl = await page.evaluate(() => (window as unknown as { __gl: { created: number; lost: number } }).__gl);
+    const gl = await drawStats(page);
     expect(gl.created).toBe(1);
     expect(gl.lost).toBe(1);
-    // three.js logs the loss and the restore with console.log (not a warning).
     expect(watched.problems).toEqual([]);
   });
 });
@@ -243,20 +248,18 @@ describe('each figure on the embed page, light and dark (screenshots for people 
   });
 });
 
-describe('WebGL start-up (src/embed/gpu-warmup.ts)', () => {
-  it('starts in a worker first, so the page\'s own context costs its main thread little', async () => {
-    // A fresh browser: its GPU process has not started WebGL yet (a second page of one browser would find it warm).
+describe('WebGL start-up (src/scenes/draw/port.ts)', () => {
+  it('happens on the draw thread: the page\'s main thread makes no WebGL context at all', async () => {
+    // A fresh browser: its GPU process has not started WebGL yet (the driver's start is 0.25–1.4 s here).
     const browser = await launchChromium();
     try {
-      const w = await openPage(browser, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      const w = await openPageWithInit(browser, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
       expect(await waitSettled(w.page, 'tg-figure')).toBe('live');
-      const m = await readWebglStart(w.page);
-      // Without the warm-up, getContext and three's setup take 250–700 ms here on an idle page (measured); after it, 30–75 ms.
-      const { limit, why } = timeLimit(100, 2);
-      console.log(`[gpu warm-up] the worker ${m.warmMs.toFixed(0)} ms (context made: ${m.warmed}); then the page's WebGL start ${m.startMs.toFixed(0)} ms on the main thread; limit ${limit.toFixed(0)} ms = ${why}`);
-      expect(m.warmed).toBe(true);
-      expect(m.starts).toBe(1);
-      expect(m.startMs).toBeLessThanOrEqual(limit);
+      const main = await w.page.evaluate(() => (window as unknown as { __gl: { created: number } }).__gl.created);
+      const draw = await drawStats(w.page);
+      console.log(`[webgl start] main-thread contexts ${main}; draw-thread contexts ${draw.created}, its last frame ${draw.lastMs.toFixed(1)} ms`);
+      expect(main).toBe(0);
+      expect(draw.created).toBe(1);
       expect(w.problems).toEqual([]);
       await w.close();
     } finally {
@@ -266,10 +269,33 @@ describe('WebGL start-up (src/embed/gpu-warmup.ts)', () => {
 });
 
 describe('no WebGL', () => {
-  it('a figure shows its still picture and its numbers, and says why', async () => {
+  const sharedBrowser = useBrowser();
+
+  it('the draw worker finds none: the figure shows its still picture and its numbers, and says why', async () => {
+    // The worker's script, replaced by one that finds no WebGL (what src/scenes/draw/core.ts says then).
+    const context = await sharedBrowser().newContext({ viewport: { width: 1440, height: 900 } });
+    try {
+      await context.route(/\/assets\/worker-[^/]*\.js$/, (route) => route.fulfill({ contentType: 'text/javascript', body: "postMessage({ type: 'failed', reason: 'this browser could not start WebGL (a test).' });" }));
+      const page = await context.newPage();
+      await gotoPage(page, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      expect(await waitSettled(page, 'tg-figure')).toBe('still');
+      const notice = await page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector('.strip')!.textContent);
+      expect(notice).toMatch(/No 3-D view: this browser could not start WebGL \(a test\)/);
+    } finally {
+      await context.close();
+    }
+  });
+
+  it('none in the page either: the figure shows its still picture and its numbers, and says why', async () => {
+    // Chromium's switches below do not reach a worker's OffscreenCanvas (measured: it still gets WebGL 2), so the
+    // page is also given no workers: it then draws on its own thread, where they do.
     const browser = await launchChromium({ args: ['--disable-webgl', '--disable-webgl2', '--disable-3d-apis'] });
     try {
-      const w = await openPage(browser, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+      await context.addInitScript(() => Object.defineProperty(window, 'Worker', { value: undefined }));
+      const page = await context.newPage();
+      await gotoPage(page, `${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      const w = { page, close: () => context.close() };
       expect(await waitSettled(w.page, 'tg-figure')).toBe('still');
       const r = await w.page.evaluate(() => {
         const root = document.querySelector('tg-figure')!.shadowRoot!;

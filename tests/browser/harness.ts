@@ -74,24 +74,10 @@ export const COUNT_WEBGL_CONTEXTS = () => {
   } as typeof original;
 };
 
-export interface WebglStart {
-  /** The warm-up worker made its context (src/embed/gpu-warmup.ts); null when no warm-up was recorded. */
-  warmed: boolean | null;
-  warmMs: number;
-  /** The page's own WebGL start on the main thread, getContext + three's setup (src/scenes/renderer.ts). */
-  startMs: number;
-  /** How many times the page started a renderer. */
-  starts: number;
-}
-
-/** The page's 'tg:gpu-warmup' and 'tg:webgl-start' measures (NaN when absent). */
-export function readWebglStart(page: Page): Promise<WebglStart> {
-  // (no named functions in here: tsx, which runs the bench, would wrap them in a helper the page does not have)
-  return page.evaluate(() => {
-    const warm = performance.getEntriesByName('tg:gpu-warmup', 'measure')[0] as PerformanceMeasure | undefined;
-    const start = performance.getEntriesByName('tg:webgl-start', 'measure');
-    return { warmed: (warm?.detail as boolean | undefined) ?? null, warmMs: warm?.duration ?? NaN, startMs: start[0]?.duration ?? NaN, starts: start.length };
-  });
+/** What the page's draw thread reports (src/scenes/draw/protocol.ts DrawStats): the WebGL contexts it made and lost
+ *  (the page's main thread makes none; COUNT_WEBGL_CONTEXTS counts those), and the frames it drew. */
+export function drawStats(page: Page): Promise<{ created: number; lost: number; frames: number; lastMs: number }> {
+  return page.evaluate(() => (window as unknown as { __tgRenderer: { stats(): Promise<{ created: number; lost: number; frames: number; lastMs: number }> } }).__tgRenderer.stats());
 }
 
 /** Scrolls the whole document top to bottom in viewport steps, waiting a frame or two at each step. */

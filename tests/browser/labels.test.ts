@@ -16,8 +16,9 @@ interface Fig extends HTMLElement { status: string; built: boolean; setState(p: 
 
 /** Pairs of shown labels whose boxes overlap (by more than half a pixel), as 'a/b'. */
 const overlaps = (page: Page, sel: string) => page.evaluate((s) => {
-  const shown = [...document.querySelector(s)!.shadowRoot!.querySelectorAll<HTMLElement>('.label')].filter((l) => !l.hidden);
-  const boxes = shown.map((l) => ({ t: l.textContent, r: l.getBoundingClientRect() }));
+  // The labels the draw thread drew in the last frame (text and box, client CSS px).
+  const drawn = (document.querySelector(s) as HTMLElement & { labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[] }).labelBoxes();
+  const boxes = drawn.map((l) => ({ t: l.text, r: { left: l.left, top: l.top, right: l.left + l.width, bottom: l.top + l.height } }));
   const out: string[] = [];
   for (let i = 0; i < boxes.length; i++) {
     for (let j = 0; j < i; j++) {
@@ -77,7 +78,8 @@ describe('labels', () => {
             const r = await w.page.evaluate(() => {
               const root = document.querySelector('tg-figure')!.shadowRoot!;
               const st = root.querySelector('.stage')!.getBoundingClientRect();
-              const shown = [...root.querySelectorAll<HTMLElement>('.label')].filter((l) => !l.hidden && l.textContent!.trim()).map((l) => ({ t: l.textContent!, r: l.getBoundingClientRect() }));
+              const drawn = (document.querySelector('tg-figure') as HTMLElement & { labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[] }).labelBoxes();
+              const shown = drawn.filter((l) => l.text.trim()).map((l) => ({ t: l.text, r: { left: l.left, top: l.top, right: l.left + l.width, bottom: l.top + l.height } }));
               const onStage = shown.filter(({ r }) => r.right > st.left && r.left < st.right && r.bottom > st.top && r.top < st.bottom);
               const cutOff = onStage.filter(({ r }) => r.left < st.left - 0.5 || r.right > st.right + 0.5 || r.top < st.top - 0.5 || r.bottom > st.bottom + 0.5);
               return { seen: onStage.length, cut: cutOff.map(({ t, r }) => `"${t}" at ${Math.round(r.left - st.left)}, ${Math.round(r.top - st.top)} in a ${Math.round(st.width)} × ${Math.round(st.height)} stage`) };
@@ -123,9 +125,10 @@ describe('labels', () => {
         const root = document.querySelector('tg-figure')!.shadowRoot!;
         const hd = root.querySelector('.handle')!.getBoundingClientRect();
         const cx = hd.left + hd.width / 2, cy = hd.top + hd.height / 2; // the ring: 32 px across, centred on the handle
-        return [...root.querySelectorAll<HTMLElement>('.label')].filter((l) => !l.hidden).flatMap((l) => {
-          const r = l.getBoundingClientRect();
-          return r.left < cx + 16 - 0.5 && cx - 16 < r.right - 0.5 && r.top < cy + 16 - 0.5 && cy - 16 < r.bottom - 0.5 ? [l.textContent] : [];
+        const drawn = (document.querySelector('tg-figure') as HTMLElement & { labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[] }).labelBoxes();
+        return drawn.flatMap((l) => {
+          const r = { left: l.left, top: l.top, right: l.left + l.width, bottom: l.top + l.height };
+          return r.left < cx + 16 - 0.5 && cx - 16 < r.right - 0.5 && r.top < cy + 16 - 0.5 && cy - 16 < r.bottom - 0.5 ? [l.text] : [];
         });
       });
       const focused = () => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.activeElement?.classList.contains('handle') ?? false);

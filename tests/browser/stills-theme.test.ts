@@ -131,10 +131,7 @@ describe('the element’s own still follows the figure’s theme', () => {
         .toBe('dark');
       await expect.poll(async () => (await own()).status, { timeout: 20_000 }).toBe('live');
       expect(w.stills.filter((f) => f === 'frame-dark.png')).toEqual([]);
-      await w.page.evaluate(() => {
-        const canvas = document.querySelector<HTMLCanvasElement>('canvas[data-tg-renderer]')!;
-        (canvas.getContext('webgl2') as WebGL2RenderingContext).getExtension('WEBGL_lose_context')!.loseContext();
-      });
+      await w.page.evaluate(() => (window as unknown as { __tgRenderer: { loseContext(): void } }).__tgRenderer.loseContext());
       await expect.poll(async () => { const o = await own(); return `${o.status} ${o.src} ${o.loaded}`; }, { timeout: 20_000 }).toBe('still frame-dark.png true');
       expect(w.errors).toEqual([]);
     } finally {
@@ -146,8 +143,10 @@ describe('the element’s own still follows the figure’s theme', () => {
     const context = await browser().newContext({ viewport: { width: 1440, height: 900 }, colorScheme: 'light' });
     try {
       const page = await context.newPage();
-      // No WebGL: the figure stays on its still, so every theme change is the still's to follow.
+      // No WebGL: the figure stays on its still, so every theme change is the still's to follow. (No workers either:
+      // the page then draws on its own thread, where getContext is the one below.)
       await page.addInitScript(() => {
+        Object.defineProperty(window, 'Worker', { value: undefined });
         const get = HTMLCanvasElement.prototype.getContext;
         HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
           return /webgl/i.test(type) ? null : (get as (...a: unknown[]) => unknown).call(this, type, ...rest);

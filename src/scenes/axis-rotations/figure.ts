@@ -231,9 +231,7 @@ export default defineFigure<State, Derived>({
     const probeImage = NAMES.map((n) => kit.arrow({ color: n, key: n, radius: 0.022, label: `R${n}` }));
     for (const [i, a] of probeImage.entries()) {
       // "R x": italic R, bold upright x.
-      const el = a.label!.el;
-      el.textContent = '';
-      el.append('R', h('b', {}, NAMES[i]));
+      a.label!.setRuns([{ text: 'R' }, { text: NAMES[i]!, bold: true }]);
     }
     const start = kit.dot('ghost', 0.05);
     const theta = kit.label('θ', 'a');

@@ -266,8 +266,8 @@ export default defineFigure<State, Derived>({
     const pLabel = new LiveLabel(kit, 'v');
     const ghostLabel = new LiveLabel(kit, 'muted');
     const areaLabel = new LiveLabel(kit, 'v');
-    for (const l of [pLabel, ghostLabel]) l.label.el.style.font = 'italic 700 15px/1 Georgia, serif';
-    areaLabel.label.el.style.font = '600 13px/1 system-ui, sans-serif';
+    for (const l of [pLabel, ghostLabel]) l.label.font = 'italic 700 15px/1 Georgia, serif';
+    areaLabel.label.font = '600 13px/1 system-ui, sans-serif';
     scene.add(stage.group, area.object, edges.object, curl.object, ghost.object, a.object, b.object, p.object);
 
     let last: { s: State; d: Derived } | null = null;

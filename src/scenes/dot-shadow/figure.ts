@@ -6,6 +6,7 @@ import { defineFigure } from '../contract.ts';
 import { fmt, h, liveMark, liveText } from '../../embed/dom.ts';
 import { VectorTable, box, button, classSetter, fmtVec, m, num, styleElement, t } from '../dot-signs/panel-kit.ts';
 import { Fill, Segments, VectorStage, placeArrow } from '../dot-signs/vector-stage.ts';
+import type { LabelRun } from '../draw/protocol.ts';
 import { schema } from './state.ts';
 
 interface State {
@@ -198,9 +199,8 @@ export default defineFigure<State, Derived>({
     const corner = new Segments(kit, 2, 'fg', 1);
     const tri = new Fill(kit, 1, 'a', 0.12);
     // One label under the shadow: its name and its signed length a · b / ‖b‖.
-    const abLabel = kit.label(' ', 'c');
-    const lenText = liveText('');
-    abLabel.el.replaceChildren(h('b', {}, 'a'), h('sub', {}, 'b'), h('span', { style: 'font: 600 13px/1 system-ui, sans-serif; margin-left: 0.4em' }, lenText.el));
+    const abLabel = kit.label('a_b', 'c');
+    const abRuns = (value: string): LabelRun[] => [{ text: 'a', bold: true }, { text: 'b', sub: true }, { text: value, font: '600 13px/1 system-ui, sans-serif', gap: 6 }];
     scene.add(stage.group, line.object, tri.object, rest.object, corner.object, b.object, shadow.object, a.object);
 
     let last: { s: State; d: Derived } | null = null;
@@ -240,7 +240,7 @@ export default defineFigure<State, Derived>({
       const away = hasPerp ? scaleVector(unitize(d.perp), -1) : ([0, -1, 0] as Vec3);
       abLabel.visible = showShadow;
       abLabel.world.set(P[0] / 2 + away[0] * 0.28 * k, P[1] / 2 + away[1] * 0.28 * k, P[2] / 2 + away[2] * 0.28 * k);
-      lenText.set(`a·b/‖b‖ = ${fmt(d.signed)}`);
+      abLabel.setRuns(abRuns(`a·b/‖b‖ = ${fmt(d.signed)}`));
     };
     stage.redraw = () => {
       if (last) draw(last.s, last.d);

@@ -242,7 +242,7 @@ export default defineFigure<State, Derived>({
     const rim = new Segments(kit, 64, 'grid', 0.9);
     const thetaLabel = new LiveLabel(kit, 'ok');
     const rimLabel = new LiveLabel(kit, 'muted');
-    rimLabel.label.el.style.font = '13px/1 system-ui, sans-serif';
+    rimLabel.label.font = '13px/1 system-ui, sans-serif';
     rimLabel.set('plane ⟂ a: a · b = 0');
     const palette = colors(kit, ['ok', 'accent', 'warn'] as const);
     scene.add(stage.group, disc.object, rim.object, wedge.object, arc.object, a.object, b.object);

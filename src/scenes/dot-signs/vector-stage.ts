@@ -161,15 +161,14 @@ export class LiveLabel {
   private color = '';
 
   constructor(kit: Kit, color: ColorName) {
-    this.label = kit.label(' ', color);
-    this.label.el.textContent = '';
+    this.label = kit.label('', color);
   }
 
   set(text: string, color?: ColorName): void {
-    if (text !== this.text) this.label.el.textContent = this.text = text;
+    if (text !== this.text) this.label.setRuns([{ text: (this.text = text) }]);
     if (color && color !== this.color) {
       this.color = color;
-      this.label.el.style.color = `var(--${color})`;
+      this.label.setColor(color);
     }
   }
 

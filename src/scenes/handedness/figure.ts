@@ -245,8 +245,8 @@ export default defineFigure<State, Derived>({
         handLabel.world.set(m[0], m[1], m[2]);
         const ht = d.hand === 'right' ? 'right hand' : 'left hand';
         if (ht !== handText) {
-          handLabel.el.textContent = handText = ht;
-          handLabel.el.style.color = d.hand === 'right' ? 'var(--fg)' : 'var(--warn)';
+          handLabel.setRuns([{ text: (handText = ht) }]);
+          handLabel.setColor(d.hand === 'right' ? 'fg' : 'warn');
         }
       },
     };

@@ -5,6 +5,7 @@ import { defineFigure } from '../contract.ts';
 import { check, degreeSlider, fmt, fmtDeg, fmtSmall, h, liveMark, liveText, segmented } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import type { Label } from '../kit.ts';
+import type { LabelRun } from '../draw/protocol.ts';
 import { schema } from './state.ts';
 import { tube, type Tube } from '../axis-rotations/tube.ts';
 
@@ -103,6 +104,16 @@ const NAMES: Record<Pair, { left: (string | [string])[]; right: (string | [strin
     rightWords: 'φ first, then θ',
   },
 };
+/** The title's size: CSS's clamp(11px, 2.7cqi, 14px) of the figure's width. */
+const titleSize = (w: number) => Math.min(14, Math.max(11, 0.027 * w));
+
+/** A copy's two-line title: its product as math (vectors bold), then which turn acts first, in words. */
+function titleRuns(label: Label, pair: Pair, which: 'left' | 'right'): LabelRun[] {
+  const runs: LabelRun[] = NAMES[pair][which].map((p) => (Array.isArray(p) ? { text: p[0], bold: true } : { text: p }));
+  runs.push({ text: NAMES[pair][which === 'left' ? 'leftWords' : 'rightWords'], font: '500 11px system-ui, sans-serif', color: label.css('muted'), newline: true });
+  return runs;
+}
+
 const flatText = (parts: (string | [string])[]) => parts.map((p) => (Array.isArray(p) ? p[0] : p)).join('');
 
 export default defineFigure<State, Derived>({
@@ -231,8 +242,6 @@ export default defineFigure<State, Derived>({
       route: Tube;
       end: ReturnType<typeof kit.dot>;
       title: Label;
-      formula: HTMLElement[];
-      words: HTMLElement;
       base: Mat4;
     }
     const copies: Copy[] = CENTRES.map((c, i) => {
@@ -250,7 +259,7 @@ export default defineFigure<State, Derived>({
       const f = kit.letterF({ at: F_AT, size: F_SIZE });
       kit.place(ghost, base);
       const image = kit.arrow({ color: 'x', radius: 0.018, label: 'x' });
-      image.label!.el.append('′');
+      image.label!.setText('x′');
       const route = tube(kit, 2 * ROUTE_POINTS, 'a', 0.009);
       const end = kit.dot('a', 0.035);
       const start = kit.dot('ghost', 0.03);
@@ -258,16 +267,15 @@ export default defineFigure<State, Derived>({
       scene.add(ghost, f, image.object, route.object, end, start);
       // A two-line title above the copy: the product, then which turn acts first.
       const title = kit.label('', 'fg');
-      const el = title.el;
-      Object.assign(el.style, { fontStyle: 'normal', fontWeight: '600', fontSize: 'clamp(11px, 2.7cqi, 14px)', lineHeight: '1.35', textAlign: 'center', padding: '2px 5px' });
-      const formula = [math(...NAMES['y-x'][i === 0 ? 'left' : 'right']), math(...NAMES['z-z'][i === 0 ? 'left' : 'right'])];
-      const words = h('span', { style: 'font: 500 0.85em/1.2 system-ui, sans-serif; color: var(--muted)' });
-      el.append(...formula, h('br'), words);
+      title.font = (w) => `italic 600 ${titleSize(w)}px Georgia, "Times New Roman", serif`;
+      title.padX = 5;
+      title.padY = 2;
       title.world.set(c[0], c[1] + (AXIS_LEN + 0.8) * SIZE, c[2]);
-      return { ghost, f, image, route, end, title, formula, words, base };
+      return { ghost, f, image, route, end, title, base };
     });
     const sign = kit.label('≠', 'warn');
-    Object.assign(sign.el.style, { fontSize: 'clamp(22px, 6cqi, 36px)', fontStyle: 'normal', fontFamily: 'Georgia, serif', background: 'transparent' });
+    sign.font = (w) => `700 ${Math.min(36, Math.max(22, 0.06 * w))}px Georgia, serif`;
+    sign.backdrop = false;
     sign.world.set(SHIFT * RIGHT[0], -0.05, SHIFT * RIGHT[2]);
     const flat = new Float64Array(2 * ROUTE_POINTS * 3);
     let lastPair = '';
@@ -290,18 +298,15 @@ export default defineFigure<State, Derived>({
           cp.route.set(flat);
           kit.place(cp.end, translation(c[0] + sd.end[0] * SIZE, c[1] + sd.end[1] * SIZE, c[2] + sd.end[2] * SIZE));
           if (s.pair !== lastPair) {
-            const yx = s.pair === 'y-x';
-            cp.formula[0].style.display = yx ? '' : 'none';
-            cp.formula[1].style.display = yx ? 'none' : '';
-            cp.words.textContent = NAMES[s.pair][i === 0 ? 'leftWords' : 'rightWords'];
+            cp.title.setRuns(titleRuns(cp.title, s.pair, i === 0 ? 'left' : 'right'));
           }
         });
         lastPair = s.pair;
         const text = d.maxDiff > 1e-9 ? '≠' : '=';
         if (text !== lastSign) {
           lastSign = text;
-          sign.el.textContent = text;
-          sign.el.style.color = text === '≠' ? 'var(--warn)' : 'var(--ok)';
+          sign.setRuns([{ text }]);
+          sign.setColor(text === '≠' ? 'warn' : 'ok');
         }
       },
     };

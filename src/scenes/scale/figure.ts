@@ -320,7 +320,7 @@ export default defineFigure<State, Derived>({
       kit.arrow({ color: 'z', label: 'd', key: 'd', radius: 0.014 }),
     ];
     // h, v, d are numbers, not vectors: italic, not bold.
-    for (const a of semi) if (a.label) a.label.el.textContent = a.label.el.textContent ?? '';
+    for (const a of semi) a.label?.setRuns([{ text: a.label.text }]);
     const tArrow = kit.arrow({ color: 'a', label: 'T', key: 'T', radius: 0.02 });
     const sArrow = kit.arrow({ color: 'b', label: 'S', key: 'S', radius: 0.02 });
     for (const a of [...semi, tArrow, sArrow]) scene.add(a.object);
@@ -378,9 +378,9 @@ export default defineFigure<State, Derived>({
         tArrow.set([0, 0, 0], s.offset);
         sArrow.set(s.offset, d.push);
         const st = commute ? 'TS = ST' : ts ? 'TS' : 'ST';
-        if (st !== solidText) solidLabel.el.textContent = solidText = st;
+        if (st !== solidText) solidLabel.setRuns([{ text: (solidText = st) }]);
         const gt = ts ? 'ST' : 'TS';
-        if (gt !== ghostText) ghostLabel.el.textContent = ghostText = gt;
+        if (gt !== ghostText) ghostLabel.setRuns([{ text: (ghostText = gt) }]);
         const drop = Math.abs(s.scale[1]) + 0.3;
         solidLabel.world.set(d.centre[0], d.centre[1] - drop, d.centre[2]);
         ghostLabel.world.set(d.otherCentre[0], d.otherCentre[1] - drop, d.otherCentre[2]);

@@ -6,7 +6,6 @@ import { defineFigure } from '../contract.ts';
 import { check, fmt, fmtDeg, h, liveMark, liveText, slider, toggle } from '../../embed/dom.ts';
 import { MatrixView } from '../../embed/matrix-view.ts';
 import { tube } from '../axis-rotations/tube.ts';
-import type { Label } from '../kit.ts';
 import { schema } from './state.ts';
 
 interface State {
@@ -45,6 +44,8 @@ interface Derived {
 }
 
 const DEG = Math.PI / 180;
+/** The planes' names: smaller and lighter than the vectors' labels. */
+const PLANE_FONT = 'italic 500 12px/1 Georgia, "Times New Roman", serif';
 const PATH_POINTS = 49;
 const SECONDS = 2.4; // a full turn φx while playing
 const DISC_R = 1.15;
@@ -238,21 +239,14 @@ export default defineFigure<State, Derived>({
     disc('accent', 0.07, rotationX(-90 * DEG)); // … and to y = 0
     const planeLabel = kit.label('xz-plane', 'accent');
     planeLabel.world.set(DISC_R * 0.8, 0, -DISC_R * 0.55);
-    Object.assign(planeLabel.el.style, { fontSize: '12px', fontWeight: '500' });
+    planeLabel.font = PLANE_FONT;
     const yzLabel = kit.label('yz-plane', 'u');
     yzLabel.world.set(0, DISC_R * 0.82, -DISC_R * 0.5);
-    Object.assign(yzLabel.el.style, { fontSize: '12px', fontWeight: '500' });
+    yzLabel.font = PLANE_FONT;
 
-    const named = (label: Label | null, name: string, s: string) => {
-      if (!label) return;
-      label.el.textContent = '';
-      label.el.append(h('b', {}, name), h('sub', {}, s));
-    };
     const v = kit.arrow({ color: 'v', label: 'v', key: 'v', radius: 0.024 });
     const shadow = kit.arrow({ color: 'u', label: 'v_yz', key: 'shadow', radius: 0.02 });
-    named(shadow.label, 'v', 'yz');
     const vNow = kit.arrow({ color: 'v', label: 'v_xz', radius: 0.02 });
-    named(vNow.label, 'v', 'xz');
     const shadowNow = kit.arrow({ color: 'u', radius: 0.016 });
     const drop = kit.polyline(2, 'muted', 0.9); // v's tip straight down x to its shadow
     const dropNow = kit.polyline(2, 'muted', 0.9);
@@ -261,10 +255,9 @@ export default defineFigure<State, Derived>({
     const phiFull = kit.polyline(PATH_POINTS, 'a', 0.6);
     const shadowPath = tube(kit, PATH_POINTS, 'a', 0.012);
     const phiLabel = kit.label('φx', 'a');
-    phiLabel.el.textContent = '';
-    phiLabel.el.append('φ', h('sub', {}, 'x'));
+    phiLabel.setRuns([{ text: 'φ' }, { text: 'x', sub: true }]);
     const dLabel = kit.label('d', 'u');
-    dLabel.el.textContent = 'd';
+    dLabel.setRuns([{ text: 'd' }]); // a length: italic, not bold
     scene.add(v.object, shadow.object, vNow.object, shadowNow.object, drop.object, dropNow.object, triangle.object, vPath.object, phiFull.object, shadowPath.object);
     const O: Vec3 = [0, 0, 0];
     const seg = new Float64Array(6);

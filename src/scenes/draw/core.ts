@@ -1,0 +1,195 @@
+// The draw thread's core: the page's one WebGL2 context, the figure canvases it copies into, and the messages of
+// src/scenes/draw/protocol.ts. It runs in a worker (worker.ts) or, when no worker can, in the page (local.ts); so it
+// is given its ways out (post), of making a canvas and of waiting for the next frame rather than finding them itself.
+//
+// One GL canvas serves every view: each is drawn into its bottom-left corner, then copied into the view's own 2-D
+// canvas, with the labels and the drag ring painted over it there. Frames are coalesced: only the latest of each view
+// is drawn, once, at the next `schedule`d moment.
+import { GLRenderer } from './gl.ts';
+import { paintLabel, paintRing } from './label-paint.ts';
+import type { FromDraw, GeometryData, ToDraw, ViewFrame } from './protocol.ts';
+
+/** What the reader is told when there is no WebGL at all (the words of src/scenes/renderer.ts). */
+export const NO_WEBGL = 'this browser could not start WebGL (it may be turned off, or the graphics driver is blocked).';
+
+const CONTEXT: WebGLContextAttributes = {
+  antialias: true, alpha: true, premultipliedAlpha: true, depth: true, powerPreference: 'low-power',
+};
+
+type AnyCanvas = OffscreenCanvas | HTMLCanvasElement;
+type Ctx2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
+
+interface View {
+  canvas: AnyCanvas;
+  ctx: Ctx2D;
+}
+
+export class DrawCore {
+  private readonly canvas: AnyCanvas;
+  private readonly gl: WebGL2RenderingContext | null = null;
+  private readonly renderer: GLRenderer | null = null;
+  /** Kept from the start: while the context is lost getExtension answers null, and restoreContext needs it. */
+  private readonly loseExt: WEBGL_lose_context | null = null;
+  private readonly views = new Map<number, View>();
+  /** The latest frame of each view not drawn yet. */
+  private readonly pending = new Map<number, ViewFrame>();
+  private scheduled = false;
+  private isLost = false;
+  /** The GL canvas's size: grown to the largest view drawn, never shrunk (resizing reallocates its buffers). */
+  private glWidth = 1;
+  private glHeight = 1;
+  private created = 0;
+  private lost = 0;
+  private frames = 0;
+  private lastMs = 0;
+  /** The last error a message or a draw met: kept for a debugger, never logged (the page tests fail on any warning). */
+  lastError: unknown = null;
+
+  constructor(
+    private readonly post: (msg: FromDraw, transfer?: Transferable[]) => void,
+    makeCanvas: () => AnyCanvas,
+    private readonly schedule: (cb: () => void) => void,
+  ) {
+    this.canvas = makeCanvas();
+    const target = this.canvas as EventTarget;
+    target.addEventListener('webglcontextlost', this.onLost, false);
+    target.addEventListener('webglcontextrestored', this.onRestored, false);
+    let gl: WebGL2RenderingContext | null = null;
+    try {
+      // Both canvases answer 'webgl2' with a WebGL2RenderingContext; the cast only merges their overloads.
+      gl = (this.canvas as HTMLCanvasElement).getContext('webgl2', CONTEXT);
+    } catch (error) {
+      this.lastError = error;
+    }
+    if (!gl) {
+      post({ type: 'failed', reason: NO_WEBGL });
+      return;
+    }
+    this.created++;
+    this.gl = gl;
+    this.loseExt = gl.getExtension('WEBGL_lose_context');
+    try {
+      this.renderer = new GLRenderer(gl);
+    } catch (error) {
+      this.lastError = error;
+      post({ type: 'failed', reason: `the 3-D renderer failed to start (${String((error as Error)?.message ?? error).slice(0, 100)}).` });
+      return;
+    }
+    post({ type: 'ready' });
+  }
+
+  /** One message from the page. Never throws: a message it cannot use is dropped. */
+  handle(msg: ToDraw): void {
+    try {
+      switch (msg.type) {
+        case 'view': this.addView(msg.id, msg.canvas); break;
+        case 'drop-view':
+          this.views.delete(msg.id);
+          this.pending.delete(msg.id);
+          break;
+        case 'frame': this.frame(msg.geometries, msg.drop, msg.views); break;
+        case 'lose':
+          if (this.gl && !this.gl.isContextLost()) this.loseExt?.loseContext();
+          break;
+        case 'restore':
+          // Only when lost: restoreContext on a live context is a GL error, and a console warning with it.
+          if (this.gl?.isContextLost()) this.loseExt?.restoreContext();
+          break;
+        case 'stats':
+          this.post({ type: 'stats', created: this.created, lost: this.lost, frames: this.frames, lastMs: this.lastMs });
+          break;
+      }
+    } catch (error) {
+      this.lastError = error;
+    }
+  }
+
+  private addView(id: number, canvas: AnyCanvas): void {
+    const ctx = (canvas as HTMLCanvasElement).getContext('2d', { alpha: true }) as Ctx2D | null;
+    if (ctx) this.views.set(id, { canvas, ctx });
+  }
+
+  private frame(geometries: GeometryData[], drop: number[], views: ViewFrame[]): void {
+    const r = this.renderer;
+    if (!r) return;
+    // Geometries at once, even while lost: the renderer keeps their arrays, and a restore uploads them all.
+    for (const g of geometries) r.setGeometry(g);
+    for (const id of drop) r.dropGeometry(id);
+    for (const v of views) this.pending.set(v.id, v);
+    this.request();
+  }
+
+  private request(): void {
+    if (this.scheduled || this.isLost || !this.pending.size) return;
+    this.scheduled = true;
+    this.schedule(this.draw);
+  }
+
+  private readonly draw = (): void => {
+    this.scheduled = false;
+    const gl = this.gl, r = this.renderer;
+    if (!gl || !r || this.isLost || gl.isContextLost()) return; // kept pending until restored
+    const started = performance.now();
+    try {
+      this.drawPending(gl, r);
+    } catch (error) {
+      this.lastError = error;
+    }
+    this.lastMs = performance.now() - started;
+  };
+
+  private drawPending(gl: WebGL2RenderingContext, r: GLRenderer): void {
+    // Size the GL canvas once for all of them: each new size clears it and reallocates its buffers.
+    let needW = this.glWidth, needH = this.glHeight;
+    for (const f of this.pending.values()) {
+      if (!this.views.has(f.id)) continue;
+      needW = Math.max(needW, Math.round(f.width * f.pixelRatio));
+      needH = Math.max(needH, Math.round(f.height * f.pixelRatio));
+    }
+    if (needW !== this.glWidth || needH !== this.glHeight) {
+      this.canvas.width = this.glWidth = needW;
+      this.canvas.height = this.glHeight = needH;
+    }
+    let drew = 0;
+    for (const f of this.pending.values()) {
+      const view = this.views.get(f.id);
+      if (!view) continue; // its canvas is gone (or never came): nothing to draw into
+      const pr = f.pixelRatio;
+      const bw = Math.round(f.width * pr), bh = Math.round(f.height * pr);
+      if (view.canvas.width !== bw) view.canvas.width = bw;
+      if (view.canvas.height !== bh) view.canvas.height = bh;
+      const ctx = view.ctx;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, bw, bh);
+      if (bw < 1 || bh < 1) continue; // drawImage of an empty rectangle throws
+      r.render(f, bw, bh);
+      // GL's bottom-left corner is the bottom rows of the canvas's image.
+      ctx.drawImage(this.canvas, 0, this.glHeight - bh, bw, bh, 0, 0, bw, bh);
+      ctx.setTransform(pr, 0, 0, pr, 0, 0);
+      for (const label of f.labels) paintLabel(ctx, label);
+      for (const ring of f.rings) paintRing(ctx, ring);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      drew++;
+    }
+    this.pending.clear();
+    if (drew) this.frames++;
+  }
+
+  private readonly onLost = (event: Event): void => {
+    event.preventDefault(); // says we will take it back when restored (without it, it never is)
+    this.isLost = true;
+    this.lost++;
+    this.post({ type: 'lost' });
+  };
+
+  private readonly onRestored = (): void => {
+    this.isLost = false;
+    try {
+      this.renderer?.init();
+    } catch (error) {
+      this.lastError = error;
+    }
+    this.post({ type: 'restored' });
+    this.request();
+  };
+}
