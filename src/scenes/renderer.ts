@@ -13,7 +13,8 @@
 import type { Camera, Scene } from 'three';
 import { Flattener } from './draw/flatten.ts';
 import { startDrawThread } from './draw/port.ts';
-import type { DrawStats, FromDraw, LabelDraw, RingDraw, ToDraw, ViewFrame } from './draw/protocol.ts';
+import { packFrame } from './draw/pack.ts';
+import type { DrawStats, FromDraw, LabelDraw, PackedView, RingDraw, ToDraw } from './draw/protocol.ts';
 
 export interface RenderView {
   /** The element whose box the view fills, and the canvas in it that shows the view (given to the draw thread). */
@@ -160,7 +161,7 @@ class SharedRenderer {
     this.raf = 0;
     if (this.isLost || this.failure) return;
     const pr = Math.min(window.devicePixelRatio || 1, 2);
-    const frames: ViewFrame[] = [];
+    const frames: PackedView[] = [];
     const transfer: Transferable[] = [];
     for (const [view, st] of this.views) {
       if (!st.dirty || !st.visible || st.width < 1 || st.height < 1) continue;
@@ -169,8 +170,9 @@ class SharedRenderer {
       const flat = this.flattener.flatten(view.scene, view.camera);
       const labels: LabelDraw[] = [], rings: RingDraw[] = [];
       view.overlay(labels, rings);
-      frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, ...flat, labels, rings });
-      transfer.push(flat.matrices.buffer);
+      const data = packFrame(flat);
+      frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, data, labels, rings });
+      transfer.push(data.buffer);
     }
     const { geometries, drop } = this.flattener.take();
     if (!frames.length && !geometries.length && !drop.length) return;

@@ -1,13 +1,15 @@
 // The draw thread's core: the page's one WebGL2 context, the figure canvases it copies into, and the messages of
-// src/scenes/draw/protocol.ts. It runs in a worker (worker.ts) or, when no worker can, in the page (local.ts); so it
+// src/scenes/draw/protocol.ts. It runs in a worker (worker.ts) or, when no worker can, in the page (port.ts); so it
 // is given its ways out (post), of making a canvas and of waiting for the next frame rather than finding them itself.
 //
-// One GL canvas serves every view: each is drawn into its bottom-left corner, then copied into the view's own 2-D
-// canvas, with the labels and the drag ring painted over it there. Frames are coalesced: only the latest of each view
-// is drawn, once, at the next `schedule`d moment.
+// One GL canvas serves every view: each is drawn with its labels and drag ring (sprites.ts), then handed to the
+// view's own canvas whole (transferToImageBitmap into a 'bitmaprenderer' canvas: no copy). Where the GL canvas cannot
+// do that (in the page, an HTMLCanvasElement), each view is drawn into its bottom-left corner and copied into the
+// view's 2-D canvas. Frames are coalesced: only the latest of each view is drawn, once, at the next `schedule`d moment.
 import { GLRenderer } from './gl.ts';
-import { paintLabel, paintRing } from './label-paint.ts';
-import type { FromDraw, GeometryData, ToDraw, ViewFrame } from './protocol.ts';
+import { SpriteLayer } from './sprites.ts';
+import { unpackFrame } from './pack.ts';
+import type { FromDraw, GeometryData, PackedView, ToDraw, ViewFrame } from './protocol.ts';
 
 /** What the reader is told when there is no WebGL at all (the words of src/scenes/renderer.ts). */
 export const NO_WEBGL = 'this browser could not start WebGL (it may be turned off, or the graphics driver is blocked).';
@@ -21,13 +23,18 @@ type Ctx2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
 
 interface View {
   canvas: AnyCanvas;
-  ctx: Ctx2D;
+  /** A 'bitmaprenderer' context when the GL canvas can hand over its picture, else a '2d' one. */
+  bitmap: ImageBitmapRenderingContext | null;
+  ctx: Ctx2D | null;
 }
 
 export class DrawCore {
   private readonly canvas: AnyCanvas;
   private readonly gl: WebGL2RenderingContext | null = null;
   private readonly renderer: GLRenderer | null = null;
+  private readonly sprites: SpriteLayer | null = null;
+  /** Whether the GL canvas can hand over its picture (an OffscreenCanvas). */
+  private readonly handsOver: boolean;
   /** Kept from the start: while the context is lost getExtension answers null, and restoreContext needs it. */
   private readonly loseExt: WEBGL_lose_context | null = null;
   private readonly views = new Map<number, View>();
@@ -51,6 +58,7 @@ export class DrawCore {
     private readonly schedule: (cb: () => void) => void,
   ) {
     this.canvas = makeCanvas();
+    this.handsOver = typeof (this.canvas as OffscreenCanvas).transferToImageBitmap === 'function';
     const target = this.canvas as EventTarget;
     target.addEventListener('webglcontextlost', this.onLost, false);
     target.addEventListener('webglcontextrestored', this.onRestored, false);
@@ -70,6 +78,7 @@ export class DrawCore {
     this.loseExt = gl.getExtension('WEBGL_lose_context');
     try {
       this.renderer = new GLRenderer(gl);
+      this.sprites = new SpriteLayer(gl, makeCanvas);
     } catch (error) {
       this.lastError = error;
       post({ type: 'failed', reason: `the 3-D renderer failed to start (${String((error as Error)?.message ?? error).slice(0, 100)}).` });
@@ -105,17 +114,26 @@ export class DrawCore {
   }
 
   private addView(id: number, canvas: AnyCanvas): void {
+    if (this.handsOver) {
+      const bitmap = (canvas as HTMLCanvasElement).getContext('bitmaprenderer');
+      if (bitmap) this.views.set(id, { canvas, bitmap, ctx: null });
+      return;
+    }
     const ctx = (canvas as HTMLCanvasElement).getContext('2d', { alpha: true }) as Ctx2D | null;
-    if (ctx) this.views.set(id, { canvas, ctx });
+    if (ctx) this.views.set(id, { canvas, bitmap: null, ctx });
   }
 
-  private frame(geometries: GeometryData[], drop: number[], views: ViewFrame[]): void {
+  private frame(geometries: GeometryData[], drop: number[], views: PackedView[]): void {
     const r = this.renderer;
     if (!r) return;
     // Geometries at once, even while lost: the renderer keeps their arrays, and a restore uploads them all.
     for (const g of geometries) r.setGeometry(g);
     for (const id of drop) r.dropGeometry(id);
-    for (const v of views) this.pending.set(v.id, v);
+    for (const v of views) {
+      const { data, ...rest } = v;
+      const f = unpackFrame(data, rest);
+      if (f) this.pending.set(v.id, f);
+    }
     this.request();
   }
 
@@ -131,24 +149,23 @@ export class DrawCore {
     if (!gl || !r || this.isLost || gl.isContextLost()) return; // kept pending until restored
     const started = performance.now();
     try {
-      this.drawPending(gl, r);
+      this.drawPending(r, this.sprites!);
     } catch (error) {
       this.lastError = error;
     }
     this.lastMs = performance.now() - started;
   };
 
-  private drawPending(gl: WebGL2RenderingContext, r: GLRenderer): void {
-    // Size the GL canvas once for all of them: each new size clears it and reallocates its buffers.
-    let needW = this.glWidth, needH = this.glHeight;
-    for (const f of this.pending.values()) {
-      if (!this.views.has(f.id)) continue;
-      needW = Math.max(needW, Math.round(f.width * f.pixelRatio));
-      needH = Math.max(needH, Math.round(f.height * f.pixelRatio));
-    }
-    if (needW !== this.glWidth || needH !== this.glHeight) {
-      this.canvas.width = this.glWidth = needW;
-      this.canvas.height = this.glHeight = needH;
+  private drawPending(r: GLRenderer, sprites: SpriteLayer): void {
+    if (!this.handsOver) {
+      // Size the GL canvas once for all of them: each new size clears it and reallocates its buffers.
+      let needW = this.glWidth, needH = this.glHeight;
+      for (const f of this.pending.values()) {
+        if (!this.views.has(f.id)) continue;
+        needW = Math.max(needW, Math.round(f.width * f.pixelRatio));
+        needH = Math.max(needH, Math.round(f.height * f.pixelRatio));
+      }
+      this.resize(needW, needH);
     }
     let drew = 0;
     for (const f of this.pending.values()) {
@@ -156,23 +173,29 @@ export class DrawCore {
       if (!view) continue; // its canvas is gone (or never came): nothing to draw into
       const pr = f.pixelRatio;
       const bw = Math.round(f.width * pr), bh = Math.round(f.height * pr);
-      if (view.canvas.width !== bw) view.canvas.width = bw;
-      if (view.canvas.height !== bh) view.canvas.height = bh;
-      const ctx = view.ctx;
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.clearRect(0, 0, bw, bh);
-      if (bw < 1 || bh < 1) continue; // drawImage of an empty rectangle throws
+      if (bw < 1 || bh < 1) continue;
+      if (view.bitmap) this.resize(bw, bh); // the picture handed over is the whole canvas
       r.render(f, bw, bh);
-      // GL's bottom-left corner is the bottom rows of the canvas's image.
-      ctx.drawImage(this.canvas, 0, this.glHeight - bh, bw, bh, 0, 0, bw, bh);
-      ctx.setTransform(pr, 0, 0, pr, 0, 0);
-      for (const label of f.labels) paintLabel(ctx, label);
-      for (const ring of f.rings) paintRing(ctx, ring);
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      sprites.draw(f.labels, f.rings, pr, bw, bh);
+      r.forget();
+      if (view.bitmap) view.bitmap.transferFromImageBitmap((this.canvas as OffscreenCanvas).transferToImageBitmap());
+      else if (view.ctx) {
+        if (view.canvas.width !== bw) view.canvas.width = bw;
+        if (view.canvas.height !== bh) view.canvas.height = bh;
+        view.ctx.clearRect(0, 0, bw, bh);
+        // GL's bottom-left corner is the bottom rows of the canvas's image.
+        view.ctx.drawImage(this.canvas, 0, this.glHeight - bh, bw, bh, 0, 0, bw, bh);
+      }
       drew++;
     }
     this.pending.clear();
     if (drew) this.frames++;
+  }
+
+  private resize(w: number, h: number): void {
+    if (w === this.glWidth && h === this.glHeight) return;
+    this.canvas.width = this.glWidth = w;
+    this.canvas.height = this.glHeight = h;
   }
 
   private readonly onLost = (event: Event): void => {
@@ -186,6 +209,7 @@ export class DrawCore {
     this.isLost = false;
     try {
       this.renderer?.init();
+      this.sprites?.init();
     } catch (error) {
       this.lastError = error;
     }

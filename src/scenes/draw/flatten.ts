@@ -73,12 +73,13 @@ export class Flattener {
     let k = 0;
     for (const e of all) {
       const g = e.geometry;
-      const id = this.geometryId(g);
-      const position = g.getAttribute('position') as BufferAttribute;
+      const position = g.getAttribute('position') as BufferAttribute | undefined;
+      if (!position) continue;
       const dataCount = g.index ? g.index.count : position.count;
       const start = Math.max(0, g.drawRange.start);
       const count = Math.min(dataCount, start + g.drawRange.count) - start;
       if (!(count > 0)) continue;
+      const id = this.geometryId(g);
       const offset = 32 + 16 * k++;
       matrices.set(e.object.matrixWorld.elements, offset);
       out.items.push({ geometry: id, mode: modeOf(e.object), start, count, matrix: offset, material: materialState(e.material) });

@@ -127,6 +127,13 @@ export class GLRenderer {
     }
   }
 
+  /** Forgets the GL state it last set (another drawer changed it: the labels, src/scenes/draw/sprites.ts). */
+  forget(): void {
+    this.current = null;
+    this.blend = this.depthTest = this.depthMask = this.frontCW = null;
+    this.cull = null;
+  }
+
   /** New or changed vertices for `data.id`. */
   setGeometry(data: GeometryData): void {
     const old = this.geometries.get(data.id);

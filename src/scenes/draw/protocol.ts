@@ -1,9 +1,10 @@
 // What the page says to the draw thread (a worker holding the page's one WebGL context) and what it answers.
 // The page keeps the three.js scenes, the cameras, the picking and the label layout; each frame it flattens a view
-// into draw items (src/scenes/draw/flatten.ts) and sends them here. The draw thread renders them with its own small
-// WebGL2 renderer (src/scenes/draw/gl.ts) and copies the picture, with the labels and the drag ring drawn over it in
-// 2-D, into the figure's own canvas (transferred to it). So nothing in the page changes while a handle is dragged.
-// The same code runs in the page when no worker can (src/scenes/draw/local.ts): the messages are then calls.
+// into draw items (src/scenes/draw/flatten.ts), packs them into one array (pack.ts) and sends them here. The draw
+// thread renders them with its own small WebGL2 renderer (gl.ts), draws the labels and the drag ring over them
+// (sprites.ts), and hands the picture to the figure's own canvas (transferred to it). So nothing in the page changes
+// while a handle is dragged.
+// The same code runs in the page when no worker can (src/scenes/draw/port.ts): the messages are then calls.
 
 /** Draw modes (WebGL's own numbers). */
 export const TRIANGLES = 4;
@@ -111,13 +112,16 @@ export interface ViewFrame {
   rings: RingDraw[];
 }
 
+/** A ViewFrame as sent: its camera, lights and items packed in one array (src/scenes/draw/pack.ts). */
+export type PackedView = Omit<ViewFrame, 'matrices' | 'ambient' | 'lightDirection' | 'lightColor' | 'items'> & { data: Float32Array };
+
 export type ToDraw =
   /** A figure's canvas (transferred when in a worker). Sent before its first frame. */
   | { type: 'view'; id: number; canvas: OffscreenCanvas | HTMLCanvasElement }
   /** The figure is gone: forget its canvas. */
   | { type: 'drop-view'; id: number }
   /** New or changed geometries, geometries no longer used, and the views to draw now. */
-  | { type: 'frame'; geometries: GeometryData[]; drop: number[]; views: ViewFrame[] }
+  | { type: 'frame'; geometries: GeometryData[]; drop: number[]; views: PackedView[] }
   /** Tests: lose the context (WEBGL_lose_context), or restore it. */
   | { type: 'lose' }
   | { type: 'restore' }
