@@ -32,12 +32,6 @@ export const STYLES = `
 .view { position: absolute; inset: 0; width: 100%; height: 100%; display: block; pointer-events: none; }
 .stage:not(.live) .view { visibility: hidden; }
 .overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; overflow: hidden; }
-.label { position: absolute; left: 0; top: 0; white-space: nowrap; pointer-events: none; will-change: transform;
-  font: italic 700 15px/1 Georgia, "Times New Roman", serif; padding: 1px 3px; border-radius: 3px;
-  background: color-mix(in srgb, var(--stage) 78%, transparent); }
-.label[hidden] { display: none; }
-.label b { font-style: normal; }
-.label.lit { outline: 2px solid var(--highlight); }
 .handle { position: absolute; left: 0; top: 0; width: ${HANDLE_PX}px; height: ${HANDLE_PX}px; margin: ${-HANDLE_PX / 2}px 0 0 ${-HANDLE_PX / 2}px; border-radius: 50%;
   pointer-events: auto; touch-action: none; cursor: grab; outline: none; will-change: transform; }
 .handle::after { content: ""; position: absolute; inset: 10px; border-radius: 50%; border: 2px dashed transparent; }
@@ -109,7 +103,6 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .matrix-wrap.dim { color: var(--muted); } /* not opacity: faded numbers fell below AA contrast */
 .matrix-wrap.current .bracket::before, .matrix-wrap.current .bracket::after { border-color: var(--accent); border-width: 2.5px; }
 .matrix-wrap.current .matrix-caption { color: var(--accent); font-weight: 700; }
-.label sub { font-size: 0.7em; }
 .key-t, .key-yxv { color: var(--t); } .key-u { color: var(--u); } .key-v { color: var(--v); }
 .key-x { color: var(--x); } .key-y { color: var(--y); } .key-z { color: var(--z); }
 .check { display: inline-block; white-space: nowrap; }

@@ -110,7 +110,7 @@ export class Arrow {
   }
 }
 
-/** The labels' font (the `.label` rule of src/embed/styles.ts, whose look the draw thread reproduces). */
+/** The labels' font: what their `.label` rule set when they were elements (src/scenes/draw/label-paint.ts keeps its look). */
 export const LABEL_FONT = 'italic 700 15px/1 Georgia, "Times New Roman", serif';
 
 /**

@@ -168,7 +168,9 @@ describe.each(WIDTHS)('at %i px', (width) => {
       const isolated = (el: Element) => getComputedStyle(el).isolation === 'isolate';
       const describe = (el: Element) => `${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ''}`;
       const blocks = [...document.querySelectorAll('.chapter section > *')];
-      // A stacking context round a figure would put the shared canvas (z-index 1, at the root) over its labels.
+      // A stacking context round a figure would have put the page-wide canvas of the renderer before the draw thread
+      // (z-index 1, at the root) over its labels. Figures now draw into canvases of their own, so the rule is kept
+      // only as the layout these tests measured; whether isolating their blocks too would save paint is not measured.
       const figureAncestors = [...document.querySelectorAll('tg-figure')].flatMap((f) => {
         const out: string[] = [];
         for (let el = f.parentElement; el && el !== document.documentElement; el = el.parentElement) {

@@ -1,6 +1,7 @@
-// A figure's labels and drag ring in canvas 2-D, drawn to look like the DOM's `.label` and `.handle` ring
-// (src/embed/styles.ts). The page measures with it (to lay the labels out) and the draw thread paints with it, so
-// both sides agree on every box. Pure: no DOM, works on an OffscreenCanvas in a worker.
+// A figure's labels and drag ring in canvas 2-D, drawn to look as the labels did when they were elements (the CSS
+// quoted below was their `.label` rule) and as the `.handle` ring does (src/embed/styles.ts). The page measures with
+// it (to lay the labels out) and the draw thread paints with it, so both sides agree on every box. Pure: no DOM,
+// works on an OffscreenCanvas in a worker.
 import type { LabelDraw, LabelRun, RingDraw } from './protocol.ts';
 
 type Ctx2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
@@ -13,7 +14,7 @@ const PAD_Y = 1;
 /** `.label { border-radius: 3px }` and `.label.lit { outline: 2px solid }`. */
 const RADIUS = 3;
 const OUTLINE = 2;
-/** `.label sub { font-size: 0.7em }` (src/embed/styles.ts; it overrides the UA's `font-size: smaller`). */
+/** `.label sub { font-size: 0.7em }` (it overrode the UA's `font-size: smaller`). */
 export const SUB_SCALE = 0.7;
 const DEFAULT_SIZE = 15;
 
