@@ -68,9 +68,14 @@ export function initFigureLinks(): void {
     for (const b of card.querySelectorAll<HTMLButtonElement>('button.step')) b.disabled = false;
     // Keep the card in step with the figure when its own controls change the step.
     const el = figureNamed(card.dataset.figure);
+    // Only when the step changes: a drag sends a change on every move, and rewriting the card's attributes then
+    // (even to the same values) is work for the page's style and accessibility on every frame.
+    let marked: number | null = null;
     el?.addEventListener('change', (e) => {
       const step = el.state?.step;
-      if (e.target === el && typeof step === 'number') markStep(card, step);
+      if (e.target !== el || typeof step !== 'number' || step === marked) return;
+      marked = step;
+      markStep(card, step);
     });
   }
 
