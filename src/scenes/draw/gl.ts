@@ -325,7 +325,8 @@ export class GLRenderer {
   }
 }
 
-function compile(gl: WebGL2RenderingContext, type: number, src: string): WebGLShader {
+/** A compiled shader; throws with the driver's log when it does not compile (the sprites' shaders use it too). */
+export function compile(gl: WebGL2RenderingContext, type: number, src: string): WebGLShader {
   const s = gl.createShader(type);
   if (!s) throw new Error('draw: no shader');
   gl.shaderSource(s, src);

@@ -3,6 +3,7 @@
 // device-pixel grid. So a frame's picture can be handed to the figure's canvas whole (transferToImageBitmap), with no
 // copy through a 2-D canvas: that copy (a read back from the GPU and an upload again, each frame) cost the page's main
 // thread 0.5–0.7 ms a move of the flagship's drag on this 2-core machine (the GPU process shares its cores).
+import { compile } from './gl.ts';
 import { measureLabel, paintLabel, paintRing } from './label-paint.ts';
 import type { LabelDraw, RingDraw } from './protocol.ts';
 
@@ -155,11 +156,4 @@ export class SpriteLayer {
       this.sprites.delete(key);
     }
   }
-}
-
-function compile(gl: WebGL2RenderingContext, type: number, src: string): WebGLShader {
-  const s = gl.createShader(type)!;
-  gl.shaderSource(s, src);
-  gl.compileShader(s);
-  return s;
 }
