@@ -34,7 +34,7 @@ type ColorName = keyof Palette;
 
 export interface ArrowOptions {
   color: ColorName;
-  /** Text of the DOM label at the tip (e.g. 't'); bold = vector notation. */
+  /** Text of the label at the tip (e.g. 't'); bold = vector notation. */
   label?: string;
   /** Hover key: hovering the arrow calls ctx.highlight(key); highlight(key) lights it. */
   key?: string;

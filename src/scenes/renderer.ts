@@ -133,6 +133,7 @@ class SharedRenderer {
     st.observer.disconnect();
     this.visibility.unobserve(view.stage);
     this.post({ type: 'drop-view', id: st.id });
+    this.schedule(); // the next frame tells the draw thread which of its geometries went with the view
   }
 
   /** Calls `cb` once, when a lost context comes back. */

@@ -1,5 +1,6 @@
-// Mounts one figure's three.js scene into its element: the shared renderer, the camera and its orbit, the overlay
-// (labels, handle hit regions), dragging handles with pointer capture, and hover picking of arrows.
+// Mounts one figure's three.js scene into its element: its canvas (drawn by the shared renderer's draw thread), the
+// camera and its orbit, the labels' layout, the overlay (handle hit regions), dragging handles with pointer capture,
+// and hover picking of arrows.
 import { Mesh, PerspectiveCamera, Raycaster, Vector2, Vector3 } from 'three';
 import type { FigureDefinition, FigureScene, HandleSpec, SceneContext, Source } from './contract.ts';
 import type { AnyState, Vec3Value } from '../embed/schema.ts';

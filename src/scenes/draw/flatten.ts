@@ -125,7 +125,10 @@ export class Flattener {
       s = { id: this.nextId++, position: -1, normal: -1, index: -1 };
       this.sent.set(g, s);
       const id = s.id;
-      g.addEventListener('dispose', () => this.pendingDrops.push(id));
+      g.addEventListener('dispose', () => {
+        this.pendingDrops.push(id);
+        this.sent.delete(g); // drawn again after a dispose (three allows it), it is sent again, under a new id
+      });
     }
     const nv = normal?.version ?? -1, iv = index?.version ?? -1;
     if (s.position !== position.version || s.normal !== nv || s.index !== iv) {
