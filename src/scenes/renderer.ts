@@ -14,7 +14,7 @@ import type { Camera, Scene } from 'three';
 import { Flattener } from './draw/flatten.ts';
 import { startDrawThread } from './draw/port.ts';
 import { packFrame } from './draw/pack.ts';
-import type { DrawStats, FromDraw, LabelDraw, PackedView, RingDraw, ToDraw } from './draw/protocol.ts';
+import { NO_WEBGL, type DrawStats, type FromDraw, type LabelDraw, type PackedView, type RingDraw, type ToDraw } from './draw/protocol.ts';
 
 export interface RenderView {
   /** The element whose box the view fills, and the canvas in it that shows the view (given to the draw thread). */
@@ -40,8 +40,6 @@ interface ViewState {
   height: number;
   observer: ResizeObserver;
 }
-
-const NO_WEBGL = 'this browser could not start WebGL (it may be turned off, or the graphics driver is blocked).';
 
 class SharedRenderer {
   private readonly views = new Map<RenderView, ViewState>();

@@ -9,10 +9,8 @@
 import { GLRenderer } from './gl.ts';
 import { SpriteLayer } from './sprites.ts';
 import { unpackFrame } from './pack.ts';
-import type { FromDraw, GeometryData, PackedView, ToDraw, ViewFrame } from './protocol.ts';
+import { NO_WEBGL, startFailure, type FromDraw, type GeometryData, type PackedView, type ToDraw, type ViewFrame } from './protocol.ts';
 
-/** What the reader is told when there is no WebGL at all (the words of src/scenes/renderer.ts). */
-export const NO_WEBGL = 'this browser could not start WebGL (it may be turned off, or the graphics driver is blocked).';
 
 const CONTEXT: WebGLContextAttributes = {
   antialias: true, alpha: true, premultipliedAlpha: true, depth: true, powerPreference: 'low-power',
@@ -81,7 +79,7 @@ export class DrawCore {
       this.sprites = new SpriteLayer(gl, makeCanvas);
     } catch (error) {
       this.lastError = error;
-      post({ type: 'failed', reason: `the 3-D renderer failed to start (${String((error as Error)?.message ?? error).slice(0, 100)}).` });
+      post({ type: 'failed', reason: startFailure(error) });
       return;
     }
     post({ type: 'ready' });

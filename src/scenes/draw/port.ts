@@ -2,7 +2,7 @@
 // soon as a figure begins to load (src/embed/element.ts), before three.js and the figure's module arrive, so that the
 // WebGL start-up (the graphics driver's, 0.25–1.4 s here in SwiftShader) happens on the worker meanwhile. No three.js
 // in this module: the element imports it.
-import type { FromDraw, ToDraw } from './protocol.ts';
+import { startFailure, type FromDraw, type ToDraw } from './protocol.ts';
 
 export interface DrawPort {
   post(msg: ToDraw, transfer?: Transferable[]): void;
@@ -32,7 +32,7 @@ export function startDrawThread(): DrawPort {
       worker.addEventListener('message', (e: MessageEvent<FromDraw>) => hear(e.data));
       worker.addEventListener('error', (e) => {
         e.preventDefault();
-        hear({ type: 'failed', reason: `the 3-D renderer failed to start (${String(e.message || 'its worker did not load').slice(0, 100)}).` });
+        hear({ type: 'failed', reason: startFailure(e.message || 'its worker did not load') });
       });
       port = { post: (m, t) => worker.postMessage(m, t ?? []), listen, inWorker: true };
       return port;
@@ -47,6 +47,6 @@ export function startDrawThread(): DrawPort {
     const core = new DrawCore((m) => queueMicrotask(() => hear(m)), () => document.createElement('canvas'), (cb) => cb());
     handle = (m) => core.handle(m);
     for (const [m] of queue.splice(0)) handle(m);
-  }, (error: unknown) => hear({ type: 'failed', reason: `the 3-D renderer failed to start (${String((error as Error)?.message ?? error).slice(0, 100)}).` }));
+  }, (error: unknown) => hear({ type: 'failed', reason: startFailure(error) }));
   return port;
 }

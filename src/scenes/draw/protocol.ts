@@ -6,6 +6,14 @@
 // while a handle is dragged.
 // The same code runs in the page when no worker can (src/scenes/draw/port.ts): the messages are then calls.
 
+/** What the reader is told when there is no WebGL at all. */
+export const NO_WEBGL = 'this browser could not start WebGL (it may be turned off, or the graphics driver is blocked).';
+
+/** What the reader is told when the draw code itself would not start (its worker did not load, a shader failed). */
+export function startFailure(error: unknown): string {
+  return `the 3-D renderer failed to start (${String((error as Error)?.message ?? error).slice(0, 100)}).`;
+}
+
 /** Draw modes (WebGL's own numbers). */
 export const TRIANGLES = 4;
 export const LINES = 1;
