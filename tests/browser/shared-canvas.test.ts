@@ -1,11 +1,13 @@
 // Each figure's canvas (src/scenes/renderer.ts; the draw thread draws into it, src/scenes/draw/) covers its stage and
 // nothing else, scrolls with the page without being drawn again, and what it shows is on the stage only. At 320 px
-// and 2 device pixels per px, where the figures scroll with the text.
+// and 2 device pixels per px, where the figures scroll with the text. And its pace (src/scenes/draw/pace.ts): on a
+// software rasterizer a large view is drawn with fewer pixels while it is dragged, and sharp again when it stops.
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { drawStats, openPage } from './harness.ts';
-import { twoFrames } from './drag-cost.ts';
+import { rawMouse, twoFrames } from './drag-cost.ts';
 import { useBrowser } from './use-browser.ts';
+import { MOVING_PIXELS, SETTLE_MS } from '../../src/scenes/draw/pace.ts';
 
 const FIG = 'tg-figure[name="arbitrary-axis"]';
 
@@ -55,6 +57,50 @@ describe('a figure’s canvas', () => {
       expect(stageOn.equals(stageOff), 'the 3-D drawing is on the stage').toBe(false);
       expect(belowOn.equals(belowOff), 'nothing is drawn under the stage').toBe(true);
       expect((await drawStats(page)).created).toBe(1);
+      expect(w.problems).toEqual([]);
+    } finally {
+      await w.close();
+    }
+  });
+
+  it('a large view dragged on a software rasterizer is drawn with at most MOVING_PIXELS pixels, and sharp once it stops', async () => {
+    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=arbitrary-axis`, { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    try {
+      const { page } = w;
+      await page.waitForFunction(() => (document.querySelector('tg-figure') as HTMLElement & { status: string } | null)?.status === 'live', null, { timeout: 30_000 });
+      await page.waitForTimeout(300);
+      const stats = () => page.evaluate(() => (window as unknown as { __tgRenderer: { stats(): Promise<{ software: boolean; lastPixelRatio: number; frames: number }> } }).__tgRenderer.stats());
+      const stage = await page.evaluate(() => {
+        const r = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
+        return { width: r.width, height: r.height };
+      });
+      expect(stage.width * stage.height, 'the view is larger than MOVING_PIXELS').toBeGreaterThan(MOVING_PIXELS);
+      let rest = await stats();
+      for (let t = 0; t < 100 && rest.frames < 1; t++) {
+        await page.waitForTimeout(100);
+        rest = await stats();
+      }
+      expect(rest.lastPixelRatio, 'at rest, drawn at the page’s ratio').toBe(1);
+
+      const p = (await page.evaluate(() => (document.querySelector('tg-figure') as unknown as { handlePosition(id: string): { x: number; y: number } | null }).handlePosition('axis')))!;
+      const mouse = rawMouse(await page.context().newCDPSession(page));
+      await mouse.move(p.x, p.y);
+      await mouse.down();
+      for (let i = 1; i <= 24; i++) await mouse.move(p.x + 3 * i, p.y + 2 * i);
+      await twoFrames(page);
+      const moving = await stats();
+      await mouse.up();
+      if (rest.software) {
+        // the ratio that makes the stage MOVING_PIXELS pixels, from pace.ts's rule
+        expect(moving.lastPixelRatio).toBeCloseTo(Math.sqrt(MOVING_PIXELS / (stage.width * stage.height)), 2);
+      } else {
+        expect(moving.lastPixelRatio, 'a graphics card draws every pixel').toBe(1);
+      }
+      await page.waitForTimeout(SETTLE_MS + 250);
+      await twoFrames(page);
+      const settled = await stats();
+      expect(settled.lastPixelRatio, 'drawn sharp again').toBe(1);
+      if (rest.software) expect(settled.frames, 'one more frame once it stopped').toBeGreaterThan(moving.frames);
       expect(w.problems).toEqual([]);
     } finally {
       await w.close();

@@ -9,8 +9,8 @@
 import { GLRenderer } from './gl.ts';
 import { SpriteLayer } from './sprites.ts';
 import { unpackFrame } from './pack.ts';
+import { drawPixelRatio, isSoftwareRenderer, Pace, SETTLE_MS } from './pace.ts';
 import { NO_WEBGL, startFailure, type FromDraw, type GeometryData, type PackedView, type ToDraw, type ViewFrame } from './protocol.ts';
-
 
 const CONTEXT: WebGLContextAttributes = {
   antialias: true, alpha: true, premultipliedAlpha: true, depth: true, powerPreference: 'low-power',
@@ -38,6 +38,14 @@ export class DrawCore {
   private readonly views = new Map<number, View>();
   /** The latest frame of each view not drawn yet. */
   private readonly pending = new Map<number, ViewFrame>();
+  /** Whether the GL is a software rasterizer (pace.ts: moving views are then drawn with fewer pixels). */
+  private readonly software: boolean = false;
+  private readonly pace = new Pace();
+  /** Views whose pending frame is part of a stream (a drag, Play). */
+  private readonly moving = new Set<number>();
+  /** Each view's last frame, and the timer that draws it again sharp once a view drawn with fewer pixels stops. */
+  private readonly last = new Map<number, ViewFrame>();
+  private readonly settleTimers = new Map<number, ReturnType<typeof setTimeout>>();
   private scheduled = false;
   private isLost = false;
   /** The GL canvas's size: grown to the largest view drawn, never shrunk (resizing reallocates its buffers). */
@@ -47,6 +55,7 @@ export class DrawCore {
   private lost = 0;
   private frames = 0;
   private lastMs = 0;
+  private lastPixelRatio = 0;
   /** The last error a message or a draw met: kept for a debugger, never logged (the page tests fail on any warning). */
   lastError: unknown = null;
 
@@ -74,6 +83,7 @@ export class DrawCore {
     this.created++;
     this.gl = gl;
     this.loseExt = gl.getExtension('WEBGL_lose_context');
+    this.software = isSoftwareRenderer(rendererName(gl));
     try {
       this.renderer = new GLRenderer(gl);
       this.sprites = new SpriteLayer(gl, makeCanvas);
@@ -93,6 +103,11 @@ export class DrawCore {
         case 'drop-view':
           this.views.delete(msg.id);
           this.pending.delete(msg.id);
+          this.last.delete(msg.id);
+          this.moving.delete(msg.id);
+          this.pace.forget(msg.id);
+          clearTimeout(this.settleTimers.get(msg.id));
+          this.settleTimers.delete(msg.id);
           break;
         case 'frame': this.frame(msg.geometries, msg.drop, msg.views); break;
         case 'lose':
@@ -103,7 +118,10 @@ export class DrawCore {
           if (this.gl?.isContextLost()) this.loseExt?.restoreContext();
           break;
         case 'stats':
-          this.post({ type: 'stats', created: this.created, lost: this.lost, frames: this.frames, lastMs: this.lastMs });
+          this.post({
+            type: 'stats', created: this.created, lost: this.lost, frames: this.frames, lastMs: this.lastMs,
+            software: this.software, lastPixelRatio: this.lastPixelRatio,
+          });
           break;
       }
     } catch (error) {
@@ -127,12 +145,31 @@ export class DrawCore {
     // Geometries at once, even while lost: the renderer keeps their arrays, and a restore uploads them all.
     for (const g of geometries) r.setGeometry(g);
     for (const id of drop) r.dropGeometry(id);
+    const now = performance.now();
     for (const v of views) {
       const { data, ...rest } = v;
       const f = unpackFrame(data, rest);
-      if (f) this.pending.set(v.id, f);
+      if (!f) continue;
+      this.pending.set(v.id, f);
+      this.last.set(v.id, f);
+      if (this.pace.frame(v.id, now)) this.moving.add(v.id);
+      else this.moving.delete(v.id);
     }
     this.request();
+  }
+
+  /** Draws view `id`'s last frame again at its own pixel ratio SETTLE_MS after its last frame (pace.ts). */
+  private settleLater(id: number): void {
+    clearTimeout(this.settleTimers.get(id));
+    this.settleTimers.set(id, setTimeout(() => {
+      this.settleTimers.delete(id);
+      const f = this.last.get(id);
+      if (!f || this.pending.has(id)) return; // gone, or a newer frame is on its way (it will settle in turn)
+      this.pace.forget(id);
+      this.moving.delete(id);
+      this.pending.set(id, f);
+      this.request();
+    }, SETTLE_MS));
   }
 
   private request(): void {
@@ -169,9 +206,11 @@ export class DrawCore {
     for (const f of this.pending.values()) {
       const view = this.views.get(f.id);
       if (!view) continue; // its canvas is gone (or never came): nothing to draw into
-      const pr = f.pixelRatio;
+      const pr = drawPixelRatio(f.width, f.height, f.pixelRatio, this.software, this.moving.has(f.id));
+      if (pr < f.pixelRatio) this.settleLater(f.id);
       const bw = Math.round(f.width * pr), bh = Math.round(f.height * pr);
       if (bw < 1 || bh < 1) continue;
+      this.lastPixelRatio = pr;
       if (view.bitmap) this.resize(bw, bh); // the picture handed over is the whole canvas
       r.render(f, bw, bh);
       sprites.draw(f.labels, f.rings, pr, bw, bh);
@@ -214,4 +253,14 @@ export class DrawCore {
     this.post({ type: 'restored' });
     this.request();
   };
+}
+
+/** The GL's renderer string: the unmasked one where the browser gives it (WEBGL_debug_renderer_info), else RENDERER. */
+function rendererName(gl: WebGL2RenderingContext): string {
+  try {
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+  } catch {
+    return '';
+  }
 }

@@ -144,6 +144,10 @@ export interface DrawStats {
   frames: number;
   /** Milliseconds spent drawing the last frame (GL, copy and labels). */
   lastMs: number;
+  /** Whether the GL is a software rasterizer, and the pixel ratio the last view was drawn with (src/scenes/draw/pace.ts:
+   *  lower than the page's while a view moves on a software rasterizer). */
+  software: boolean;
+  lastPixelRatio: number;
 }
 
 export type FromDraw =
