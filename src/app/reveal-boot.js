@@ -47,7 +47,7 @@
   function list() {
     if (!items) {
       chapter = d.querySelector('.chapter');
-      items = Array.prototype.slice.call(d.querySelectorAll('.chapter > section > *'));
+      items = Array.prototype.slice.call(d.querySelectorAll('.chapter > section > :not(script)'));
       var footer = d.querySelector('body > footer');
       if (footer) items.push(footer);
     }

@@ -4,6 +4,7 @@ import markdownIt from 'markdown-it';
 import type { Env as MarkdownEnv, MarkdownIt, MarkdownItOptions, Renderer, StateBlock, StateCore, StateInline, Token } from 'markdown-it';
 import { FIGURE_NAMES } from '../embed/figure-names.ts';
 import { escapeHtml, renderTex, texToPlain } from './math.ts';
+import { YIELD_MARK } from './parser-yields.ts';
 
 export interface Loc {
   file: string;
@@ -637,6 +638,7 @@ export function createMarkdown(): MarkdownIt {
   md.core.ruler.at('inline', coreInline);
   md.core.ruler.before('inline', 'tg_headings', coreHeadings);
   md.core.ruler.after('inline', 'tg_walk', coreWalk);
+  md.core.ruler.push('tg_yields', coreYieldMarks);
 
   const r = md.renderer.rules;
   r.math_block = renderMathBlock;
@@ -649,5 +651,18 @@ export function createMarkdown(): MarkdownIt {
   r.container_close = containerClose;
   r.list_item_open = listItemOpen;
   r.list_item_close = listItemClose;
+  r.tg_yield = () => YIELD_MARK;
   return md;
+}
+
+/** Marks each boundary between two top-level blocks, except right after a heading (src/content/parser-yields.ts). */
+function coreYieldMarks(state: StateCore): void {
+  const out: Token[] = [];
+  const tokens = state.tokens;
+  for (let i = 0; i < tokens.length; i++) {
+    const t = tokens[i];
+    out.push(t);
+    if (t.level === 0 && t.nesting !== 1 && t.type !== 'heading_close' && i < tokens.length - 1) out.push(new state.Token('tg_yield', '', 0));
+  }
+  state.tokens = out;
 }

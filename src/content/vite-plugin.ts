@@ -11,6 +11,7 @@ import type { Plugin, ResolvedConfig } from 'vite';
 import { renderChapter, renderToc, type Chapter } from './render.ts';
 import { escapeHtml } from './math.ts';
 import { CHAPTER_FACES, faceDescriptors, FIRST_SCREEN_FACES } from './katex-faces.ts';
+import { placeYields, YIELD_SOURCE } from './parser-yields.ts';
 
 export interface ChapterPluginOptions {
   /** Folder of the chapter's *.md files. */
@@ -22,6 +23,7 @@ export interface ChapterPluginOptions {
  *  before first paint, and the chapter's KaTeX faces, asked for right after it. */
 const BOOT_SOURCES = ['../app/theme-boot.js', '../app/reveal-boot.js', '../app/fonts-boot.js'].map((f) => resolve(import.meta.dirname, f));
 const BOOT_DEV_URL = '/@tg/boot.js';
+const YIELD_DEV_URL = '/@tg/yield.js';
 const FACES_SLOT = '/*tg:faces*/ []';
 
 /** The boot sources joined, without their whole-line comments (they are read here, not by the browser), with the
@@ -42,6 +44,7 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
   let config: ResolvedConfig;
   let cached: Chapter | null = null;
   let bootFile = '';
+  let yieldFile = '';
   const chapter = () => (cached ??= renderChapter(dir));
   const lenient = process.env.TG_CONTENT_ERRORS === 'warn';
 
@@ -84,6 +87,8 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
           const hash = createHash('sha256').update(source).digest('base64url').slice(0, 8);
           bootFile = `assets/boot-${hash}.js`;
           this.emitFile({ type: 'asset', fileName: bootFile, source });
+          yieldFile = `assets/yield-${createHash('sha256').update(YIELD_SOURCE).digest('base64url').slice(0, 8)}.js`;
+          this.emitFile({ type: 'asset', fileName: yieldFile, source: YIELD_SOURCE });
         }
       },
       configureServer(server) {
@@ -100,6 +105,10 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
           res.setHeader('Content-Type', 'text/javascript; charset=utf-8');
           res.end(bootSource());
         });
+        server.middlewares.use(YIELD_DEV_URL, (_req, res) => {
+          res.setHeader('Content-Type', 'text/javascript; charset=utf-8');
+          res.end(YIELD_SOURCE);
+        });
       },
       transformIndexHtml: {
         order: 'post',
@@ -107,7 +116,7 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
           if (!html.includes('<!--tg:chapter-->')) return html;
           const dev = !ctx.bundle;
           const c = chapter();
-          let body = c.html;
+          let body = placeYields(c.html, dev ? YIELD_DEV_URL : `./${yieldFile}`);
           if (c.errors.length) {
             const report = `The chapter has ${c.errors.length} problem${c.errors.length > 1 ? 's' : ''}:\n  ${c.errors.join('\n  ')}`;
             if (!dev && !lenient) throw new Error(`${report}\n(set TG_CONTENT_ERRORS=warn to build anyway)`);

@@ -457,4 +457,18 @@ describe('budgets (the built files)', () => {
     expect(html).not.toMatch(/<script(?![^>]*\bsrc=)[^>]*>/);
     expect(html).toContain(`<meta http-equiv="Content-Security-Policy" content="default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:">`);
   });
+
+  it('cuts the HTML parse with one empty script, between top-level blocks only (src/content/parser-yields.ts)', async () => {
+    const uses = [...html.matchAll(/<script src="\.\/(assets\/yield-[\w-]+\.js)"><\/script>/g)];
+    expect(uses.length, 'yield points').toBeGreaterThan(20);
+    expect(new Set(uses.map((m) => m[1])).size, 'one file').toBe(1);
+    expect(readFileSync(resolve(DIST, uses[0]![1]!), 'utf8').trim()).toMatch(/^\/\/[^\n]*$/); // a comment, nothing to run
+    expect(uses[0]!.index, 'none in the first screen').toBeGreaterThan(html.indexOf('<main'));
+    const { page, context, errors } = await open(1024);
+    const where = await page.evaluate(() => [...document.querySelectorAll('script[src*="/yield-"]')].map((s) => `${s.parentElement!.tagName.toLowerCase()}.${s.parentElement!.className}`));
+    expect(where.length).toBe(uses.length);
+    for (const w of where) expect(w, 'a yield point is a child of a section or of the chapter').toMatch(/^(section|article\.chapter)\./);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 });

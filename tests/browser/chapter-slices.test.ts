@@ -72,7 +72,7 @@ async function open(width: number, path = '', waitUntil: 'load' | 'domcontentloa
 
 const hiddenBlocks = (page: Page) =>
   page.evaluate(() =>
-    [...document.querySelectorAll('.chapter > section > *, body > footer, .tg-wait')]
+    [...document.querySelectorAll('.chapter > section > :not(script), body > footer, .tg-wait')]
       .filter((e) => getComputedStyle(e).display === 'none' || e.classList.contains('tg-wait'))
       .map((e) => `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}.${e.className}`),
   );
@@ -86,13 +86,13 @@ describe('the chapter lays itself out in slices', () => {
       try {
         await chapterLaidOut(page);
         const rec = await page.evaluate(() => (window as unknown as { __rec: Rec }).__rec);
-        const blocks = await page.evaluate(() => document.querySelectorAll('.chapter > section > *').length);
+        const blocks = await page.evaluate(() => document.querySelectorAll('.chapter > section > :not(script)').length);
         expect(blocks).toBeGreaterThan(250);
         expect(rec.laterAtDcl).toBe(true);
         expect(rec.atDcl).toBe(0);
         // In order: each block shown has every earlier one shown (a block is never skipped).
         const order = await page.evaluate(() => {
-          const all = [...document.querySelectorAll('.chapter > section > *')];
+          const all = [...document.querySelectorAll('.chapter > section > :not(script)')];
           return all.every((e) => e.classList.contains('tg-in'));
         });
         expect(order).toBe(true);

@@ -29,7 +29,7 @@ const RECORD_LOADS = () => {
     asked.push({
       face: `${this.family.replace(/^["']|["']$/g, '')} ${this.weight} ${this.style}`,
       blocksIn: document.querySelectorAll('.chapter > section > .tg-in').length,
-      blocks: document.querySelectorAll('.chapter > section > *').length,
+      blocks: document.querySelectorAll('.chapter > section > :not(script)').length,
       afterFcp: performance.getEntriesByName('first-contentful-paint').length > 0,
     });
     return load.call(this);
