@@ -2,13 +2,14 @@
 // elements, most of them KaTeX's), and Chromium parses it in tasks of up to half a second of its own time budget:
 // measured on this project's test machine under a 4× CPU slowdown, tasks of 500 and 296 ms, in which the page can
 // neither scroll nor answer a tap (Lighthouse counts each ms past 50 as blocking). The parser stops at each
-// parser-blocking script, so one empty script, repeated every YIELD_EVERY characters between two top-level blocks,
-// cuts the parse into tasks of about 50 ms there. It is one small file, fetched once (the preload scanner asks for it
-// with the page; each later use is served from memory), allowed by the CSP ('self'), and does nothing when run.
+// parser-blocking script, so one empty script between two top-level blocks every so often cuts the parse: 32,000
+// characters apart, into tasks of 50–60 ms there; YIELD_EVERY is half that. It is one small file, fetched once (the
+// preload scanner asks for it with the page; each later use is served from memory), allowed by the CSP ('self'), and
+// does nothing when run. Readers without scripts get the same page.
 //
 // The Markdown renderer (markdown.ts) leaves YIELD_MARK between top-level blocks (never right after a heading: the
-// heading stays with what follows it, and CSS's `h1 + p` still matches); placeYields keeps one mark in every
-// YIELD_EVERY characters (past the first YIELD_AFTER) as the script and drops the rest. Readers without scripts get the same page.
+// heading stays with what follows it, and CSS's `h1 + p` still matches); placeYields makes the first mark past
+// YIELD_AFTER characters, and then one in every YIELD_EVERY, the script, and drops the rest.
 
 /** Left by the renderer between two top-level blocks of the chapter. */
 export const YIELD_MARK = '<!--tg:yield-->';

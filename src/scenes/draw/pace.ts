@@ -1,9 +1,10 @@
 // How many pixels the draw thread draws a view with. On a graphics card: every pixel, at the device pixel ratio
 // (capped at 2 by the page). On a software rasterizer (no usable GPU: SwiftShader, llvmpipe, Microsoft's Basic Render
-// Driver) every pixel costs CPU time, on the same cores as the page: measured on this project's 2-core test machine,
-// a 1278 × 959 view dragged at 57–67 ms a frame, against 22 ms for a 638 × 479 one, and the page's main thread lost
-// 40 % of its time to it. So while a view is moving (a stream of frames: a drag, Play) it is drawn with at most
-// MOVING_PIXELS pixels and scaled up by the browser, and once it stops, drawn again sharp.
+// Driver) every pixel costs CPU time, on the same cores as the page. Measured on this project's 2-core test machine:
+// the embed page's 1278 × 959 view dragged at 57–82 ms a frame, and the page's main thread took 4.5 ms a move,
+// against 22 ms a frame and 2.7 ms a move for a 638 × 479 view. So while a view is moving (a stream of frames: a
+// drag, Play) it is drawn with at most MOVING_PIXELS pixels and scaled up by the browser, and once it stops, it is
+// drawn again sharp (with MOVING_PIXELS: 45 ms a frame for that view, the main thread 6.1 against 6.9 ms a move).
 
 /** The most pixels a moving view is drawn with on a software rasterizer (about 640 × 480). */
 export const MOVING_PIXELS = 320_000;
