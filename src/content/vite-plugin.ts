@@ -83,12 +83,13 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
         for (const file of chapter().files) this.addWatchFile(file);
         for (const file of BOOT_SOURCES) this.addWatchFile(file);
         if (config.command === 'build') {
-          const source = bootSource();
-          const hash = createHash('sha256').update(source).digest('base64url').slice(0, 8);
-          bootFile = `assets/boot-${hash}.js`;
-          this.emitFile({ type: 'asset', fileName: bootFile, source });
-          yieldFile = `assets/yield-${createHash('sha256').update(YIELD_SOURCE).digest('base64url').slice(0, 8)}.js`;
-          this.emitFile({ type: 'asset', fileName: yieldFile, source: YIELD_SOURCE });
+          const emitScript = (name: string, source: string): string => {
+            const fileName = `assets/${name}-${createHash('sha256').update(source).digest('base64url').slice(0, 8)}.js`;
+            this.emitFile({ type: 'asset', fileName, source });
+            return fileName;
+          };
+          bootFile = emitScript('boot', bootSource());
+          yieldFile = emitScript('yield', YIELD_SOURCE);
         }
       },
       configureServer(server) {

@@ -1,6 +1,7 @@
 // What every page test shares: the Chromium launcher and a page that records console problems and uncaught errors.
 import { cpus, loadavg } from 'node:os';
 import type { Browser, BrowserContextOptions, Page, Response } from 'playwright-core';
+import type { DrawStats } from '../../src/scenes/draw/protocol.ts';
 export { launchChromium, chromiumPath, CHROMIUM_FLAGS } from './chromium.ts';
 
 export interface WatchedPage {
@@ -75,9 +76,10 @@ export const COUNT_WEBGL_CONTEXTS = () => {
 };
 
 /** What the page's draw thread reports (src/scenes/draw/protocol.ts DrawStats): the WebGL contexts it made and lost
- *  (the page's main thread makes none; COUNT_WEBGL_CONTEXTS counts those), and the frames it drew. */
-export function drawStats(page: Page): Promise<{ created: number; lost: number; frames: number; lastMs: number }> {
-  return page.evaluate(() => (window as unknown as { __tgRenderer: { stats(): Promise<{ created: number; lost: number; frames: number; lastMs: number }> } }).__tgRenderer.stats());
+ *  (the page's main thread makes none; COUNT_WEBGL_CONTEXTS counts those), the frames it drew, and the pixel ratio
+ *  of the last one. */
+export function drawStats(page: Page): Promise<DrawStats> {
+  return page.evaluate(() => (window as unknown as { __tgRenderer: { stats(): Promise<DrawStats> } }).__tgRenderer.stats());
 }
 
 /** Scrolls the whole document top to bottom in viewport steps, waiting a frame or two at each step. */

@@ -5,7 +5,7 @@
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { drawStats, openPage } from './harness.ts';
-import { rawMouse, twoFrames } from './drag-cost.ts';
+import { rawMouse, stageBox, twoFrames } from './drag-cost.ts';
 import { useBrowser } from './use-browser.ts';
 import { MOVING_PIXELS, SETTLE_MS } from '../../src/scenes/draw/pace.ts';
 
@@ -69,11 +69,8 @@ describe('a figure’s canvas', () => {
       const { page } = w;
       await page.waitForFunction(() => (document.querySelector('tg-figure') as HTMLElement & { status: string } | null)?.status === 'live', null, { timeout: 30_000 });
       await page.waitForTimeout(300);
-      const stats = () => page.evaluate(() => (window as unknown as { __tgRenderer: { stats(): Promise<{ software: boolean; lastPixelRatio: number; frames: number }> } }).__tgRenderer.stats());
-      const stage = await page.evaluate(() => {
-        const r = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
-        return { width: r.width, height: r.height };
-      });
+      const stats = () => drawStats(page);
+      const stage = await stageBox(page);
       expect(stage.width * stage.height, 'the view is larger than MOVING_PIXELS').toBeGreaterThan(MOVING_PIXELS);
       let rest = await stats();
       for (let t = 0; t < 100 && rest.frames < 1; t++) {
