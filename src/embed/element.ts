@@ -118,7 +118,10 @@ export class TgFigure extends HTMLElement {
     return this.current;
   }
 
-  /** 'waiting' (not near the viewport yet) | 'loading' | 'live' (3-D view drawn) | 'still' (picture + numbers) | 'error'. */
+  /**
+   * 'waiting' (not near the viewport yet) | 'loading' | 'live' (3-D view built: it takes drags and keys; its still
+   * shows until the view's first frame) | 'still' (picture + numbers) | 'error'.
+   */
   get status(): FigureStatus {
     return this.statusValue;
   }
@@ -481,6 +484,7 @@ export class TgFigure extends HTMLElement {
         this.setNotice('');
         void this.mountScene();
       },
+      drawn: () => this.stage.classList.add('drawn'),
       failed: (reason) => {
         this.unmountScene();
         this.setStatus('still');
@@ -504,6 +508,9 @@ export class TgFigure extends HTMLElement {
     if (!this.mounted) return;
     this.mounted.dispose();
     this.mounted = null;
+    // A rebuild in another theme keeps showing the view (its still is not fetched); anything else shows the still
+    // until the next view's first frame.
+    if (!this.remounting) this.stage.classList.remove('drawn');
     if (this.statusValue === 'live') this.setStatus(this.def ? 'still' : 'waiting');
   }
 

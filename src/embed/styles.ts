@@ -28,9 +28,9 @@ export const STYLES = `
 .still { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; }
 .still ::slotted(*) { display: none; }
 .still ::slotted(img), .still .own-still { display: block; width: 100%; height: 100%; object-fit: contain; }
-.stage.live .still { visibility: hidden; }
+.stage.live.drawn .still { visibility: hidden; }
 .view { position: absolute; inset: 0; width: 100%; height: 100%; display: block; pointer-events: none; }
-.stage:not(.live) .view { visibility: hidden; }
+.stage:not(.live) .view, .stage:not(.drawn) .view { visibility: hidden; }
 .overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; overflow: hidden; }
 .handle { position: absolute; left: 0; top: 0; width: ${HANDLE_PX}px; height: ${HANDLE_PX}px; margin: ${-HANDLE_PX / 2}px 0 0 ${-HANDLE_PX / 2}px; border-radius: 50%;
   pointer-events: auto; touch-action: none; cursor: grab; outline: none; will-change: transform; }

@@ -26,6 +26,8 @@ export interface RenderView {
   beforeRender(width: number, height: number): void;
   /** The labels and rings to draw over the picture this frame (after beforeRender). */
   overlay(labels: LabelDraw[], rings: RingDraw[]): void;
+  /** Called once, when the view's first frame has gone to the draw thread (until then its canvas is empty). */
+  drawn(): void;
   /** Context lost: stop drawing, show the still (and ask whenRestored() to be told when it is back). */
   lost(): void;
   /** No context can be made at all: show the still and say why. */
@@ -36,6 +38,8 @@ interface ViewState {
   id: number;
   dirty: boolean;
   visible: boolean;
+  /** Its first frame has been sent. */
+  drawn: boolean;
   width: number;
   height: number;
   observer: ResizeObserver;
@@ -113,7 +117,7 @@ class SharedRenderer {
       st.height = r.height;
       this.request(view);
     });
-    const st: ViewState = { id, dirty: true, visible: false, width: 0, height: 0, observer };
+    const st: ViewState = { id, dirty: true, visible: false, drawn: false, width: 0, height: 0, observer };
     this.views.set(view, st);
     const canvas = view.canvas;
     if (this.port.inWorker) {
@@ -162,6 +166,7 @@ class SharedRenderer {
     const pr = Math.min(window.devicePixelRatio || 1, 2);
     const frames: PackedView[] = [];
     const transfer: Transferable[] = [];
+    const first: RenderView[] = [];
     for (const [view, st] of this.views) {
       if (!st.dirty || !st.visible || st.width < 1 || st.height < 1) continue;
       st.dirty = false;
@@ -172,11 +177,14 @@ class SharedRenderer {
       const data = packFrame(flat);
       frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, data, labels, rings });
       transfer.push(data.buffer);
+      if (!st.drawn) first.push(view);
+      st.drawn = true;
     }
     const { geometries, drop } = this.flattener.take();
     if (!frames.length && !geometries.length && !drop.length) return;
     this.post({ type: 'frame', geometries, drop, views: frames }, transfer);
     if (frames.length) this.frames++;
+    for (const view of first) view.drawn();
   };
 
   /** Whether the draw thread is a worker (false: the draw code runs in the page, whose main thread then holds the

@@ -26,6 +26,8 @@ export interface SceneHost {
   failed(reason: string): void;
   /** It is back: build again. */
   restored(): void;
+  /** The view's first frame has gone to the draw thread: the view can take the still's place. */
+  drawn(): void;
 }
 
 export interface MountedScene {
@@ -183,8 +185,11 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     keepInside(boxes, k, k + labels.length, bounds);
     separateLabels(boxes, k + labels.length, undefined, bounds);
     for (let i = 0; i < labels.length; i++) labels[i]!.place(boxes[k + i]!.x, boxes[k + i]!.y, fronts[i]!);
-    // A handle being dragged keeps its element where the drag began (the pointer is captured; moving the element
-    // would change the page on every move): the draw thread draws its ring at the knob instead.
+    moveHandleElements();
+  };
+  // A handle being dragged keeps its element where the drag began (the pointer is captured; moving the element
+  // would change the page on every move): the draw thread draws its ring at the knob instead.
+  const moveHandleElements = () => {
     for (const hd of handles) {
       if (hd === dragged()) continue;
       if (Math.abs(hd.x - hd.lastX) < 0.25 && Math.abs(hd.y - hd.lastY) < 0.25) continue;
@@ -192,6 +197,23 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       hd.lastY = hd.y;
       hd.el.style.transform = `translate(${hd.x.toFixed(1)}px, ${hd.y.toFixed(1)}px)`;
     }
+  };
+  // Until the first frame, update() puts the handles' elements on their knobs itself: that frame waits for the
+  // stage's first size and visibility callbacks and a frame (70–400 ms after mounting here, under load), and in
+  // between a press, a tap or a focus ring would otherwise land at the stage's corner (measured: CI's drag test
+  // once pressed there and orbited instead).
+  let firstFrame = false;
+  const placeHandlesBeforeFirstFrame = () => {
+    if (firstFrame || !handles.length) return;
+    const r = host.stage.getBoundingClientRect();
+    if (r.width < 1 || r.height < 1) return;
+    setAspect(r.width, r.height);
+    for (const hd of handles) {
+      project(hd.world, _v1, r.width, r.height);
+      hd.x = _v1.x;
+      hd.y = _v1.y;
+    }
+    moveHandleElements();
   };
 
   const ring = { radius: RING / 2, width: 3, color: palette.accent };
@@ -218,6 +240,10 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     },
     failed(reason) {
       host.failed(reason);
+    },
+    drawn() {
+      firstFrame = true;
+      host.drawn();
     },
   };
 
@@ -390,6 +416,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     update(state, derived) {
       fs.update(state, derived);
       for (const h of handles) handleWorld(h, state);
+      placeHandlesBeforeFirstFrame();
       requestRender();
     },
     highlight(key) {

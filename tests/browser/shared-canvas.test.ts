@@ -2,6 +2,7 @@
 // nothing else, scrolls with the page without being drawn again, and what it shows is on the stage only. At 320 px
 // and 2 device pixels per px, where the figures scroll with the text. And its pace (src/scenes/draw/pace.ts): on a
 // software rasterizer a large view is drawn with fewer pixels while it is dragged, and sharp again when it stops.
+// And its first frame: the still shows until it, and the handles are on their knobs before it.
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { drawStats, openPage } from './harness.ts';
@@ -101,6 +102,48 @@ describe('a figure’s canvas', () => {
       expect(w.problems).toEqual([]);
     } finally {
       await w.close();
+    }
+  });
+
+  it('from the moment it is live its handle is on its knob, and its still shows until its first frame', async () => {
+    // Every animation frame from the page's start, once the figure is live: how far the handle's element is from
+    // where the knob is drawn (handlePosition), whether the still is hidden, and how many frames were sent.
+    const sampler = `(() => {
+      const samples = (window.__firstFrames = []);
+      const tick = () => {
+        const f = document.querySelector('tg-figure');
+        if (f && f.status === 'live') {
+          const root = f.shadowRoot;
+          const r = root.querySelector('.handle').getBoundingClientRect();
+          const p = f.handlePosition('axis');
+          samples.push({ frames: window.__tgRenderer ? window.__tgRenderer.frames : 0,
+            stillHidden: getComputedStyle(root.querySelector('.still')).visibility === 'hidden',
+            viewHidden: getComputedStyle(root.querySelector('canvas.view')).visibility === 'hidden',
+            off: Math.hypot(r.left + r.width / 2 - p.x, r.top + r.height / 2 - p.y) });
+        }
+        if (samples.length < 40) requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+    })()`;
+    const context = await browser().newContext({ viewport: { width: 1000, height: 900 } });
+    try {
+      await context.addInitScript(sampler);
+      const page = await context.newPage();
+      await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      await page.waitForFunction(() => (window as unknown as { __firstFrames: unknown[] }).__firstFrames.length >= 40, null, { timeout: 30_000 });
+      const samples = await page.evaluate(() => (window as unknown as { __firstFrames: { frames: number; stillHidden: boolean; viewHidden: boolean; off: number }[] }).__firstFrames);
+      expect(samples[0]!.frames, 'sampled from before the first frame').toBe(0);
+      expect(samples.at(-1)!.frames, 'drawn by the end').toBeGreaterThan(0);
+      for (const [i, s] of samples.entries()) {
+        expect(s.off, `sample ${i}: the handle's element is on its knob`).toBeLessThan(1);
+        if (s.frames === 0) {
+          expect(s.stillHidden, `sample ${i}: no frame yet, the still shows`).toBe(false);
+          expect(s.viewHidden, `sample ${i}: and the empty view is hidden`).toBe(true);
+        }
+      }
+      expect(samples.at(-1)!.stillHidden, 'once drawn, the view shows instead of the still').toBe(true);
+    } finally {
+      await context.close();
     }
   });
 });
