@@ -404,12 +404,15 @@ describe('a course page on another origin: two figures by script tag, one by ifr
 });
 
 describe('a careless host stylesheet does not reach inside the figures', () => {
-  it('"* { color: red !important; font-size: 40px … }" and friends change nothing inside; the figure still draws', async () => {
+  it('"* { color: red !important; font-size: 40px … }", "canvas { display: none !important }" and friends change nothing inside; on a transformed body and in a scrolling box the figures still draw', async () => {
     const w = await watch(browser(), { corsFor: siteOrigin });
     try {
       const { page } = w;
       await page.goto(`${hostUrl}host.html?hostile=1&noframe=1&site=${encodeURIComponent(siteUrl)}`, { waitUntil: 'load' });
       expect(await page.evaluate(() => getComputedStyle(document.querySelector('body > p')!).fontSize)).toBe('40px'); // the sheet is on
+      expect(await page.evaluate(() => getComputedStyle(document.body).transform)).not.toBe('none');
+      const box = await page.evaluate(() => { const b = document.querySelector('#slot-script-2')!; return { overflow: getComputedStyle(b).overflowY, scrolls: b.scrollHeight > b.clientHeight + 50 }; });
+      expect(box, 'the second figure is in a scrolling box').toEqual({ overflow: 'auto', scrolls: true });
       for (const sel of ['#script-a', '#script-b']) {
         await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'start' }), sel);
         expect(await settled(page, sel), sel).toBe('live');
