@@ -74,8 +74,8 @@ describe('live matrices: one contained box each, the size of its grid', () => {
         }, fig);
       };
       // 48 contained cells made it 15–19 ms on the chapter against 2–4 on the embed page. Today's layout costs the
-      // chapter 2–3 × the embed page's (its big document; README), near the limit on a loaded machine (CI once
-      // measured 2.96 ×): as with the drag budget, a neighbour's burst lands on one measurement, a regression on
+      // chapter 1–3 × the embed page's (its big document; README), near the limit on a loaded machine (CI once
+      // measured 2.96 ×, and a fresh npm test 5.4 ms against a floor of 6): as with the drag budget, a neighbour's burst lands on one measurement, a regression on
       // every one, so up to 3 attempts, each page measured afresh, and the first within the limit passes.
       const limit = (embedMs: number) => Math.max(3 * embedMs, 6);
       const attempts: { chapter: { cells: number; median: number }; embed: { cells: number; median: number } }[] = [];
