@@ -120,7 +120,7 @@ export class TgFigure extends HTMLElement {
 
   /**
    * 'waiting' (not near the viewport yet) | 'loading' | 'live' (3-D view built: it takes drags and keys; its still
-   * shows until the view's first frame) | 'still' (picture + numbers) | 'error'.
+   * shows until the view's first picture) | 'still' (picture + numbers) | 'error'.
    */
   get status(): FigureStatus {
     return this.statusValue;
@@ -509,7 +509,7 @@ export class TgFigure extends HTMLElement {
     this.mounted.dispose();
     this.mounted = null;
     // A rebuild in another theme keeps showing the view (its still is not fetched); anything else shows the still
-    // until the next view's first frame.
+    // until the next view's first picture.
     if (!this.remounting) this.stage.classList.remove('drawn');
     if (this.statusValue === 'live') this.setStatus(this.def ? 'still' : 'waiting');
   }

@@ -26,7 +26,7 @@ export interface RenderView {
   beforeRender(width: number, height: number): void;
   /** The labels and rings to draw over the picture this frame (after beforeRender). */
   overlay(labels: LabelDraw[], rings: RingDraw[]): void;
-  /** Called once, when the view's first frame has gone to the draw thread (until then its canvas is empty). */
+  /** Called once, when the draw thread has put the view's first picture on its canvas (until then it is empty). */
   drawn(): void;
   /** Context lost: stop drawing, show the still (and ask whenRestored() to be told when it is back). */
   lost(): void;
@@ -38,7 +38,7 @@ interface ViewState {
   id: number;
   dirty: boolean;
   visible: boolean;
-  /** Its first frame has been sent. */
+  /** The draw thread said it has drawn its first picture. */
   drawn: boolean;
   width: number;
   height: number;
@@ -91,6 +91,12 @@ class SharedRenderer {
       this.restoreWaiters.clear();
       for (const cb of waiters) cb();
       this.request();
+    } else if (msg.type === 'drawn') {
+      for (const [view, st] of this.views) {
+        if (st.drawn || !msg.ids.includes(st.id)) continue;
+        st.drawn = true;
+        view.drawn();
+      }
     } else if (msg.type === 'stats') {
       const { type: _, ...stats } = msg;
       for (const cb of this.statsWaiters.splice(0)) cb(stats);
@@ -166,7 +172,6 @@ class SharedRenderer {
     const pr = Math.min(window.devicePixelRatio || 1, 2);
     const frames: PackedView[] = [];
     const transfer: Transferable[] = [];
-    const first: RenderView[] = [];
     for (const [view, st] of this.views) {
       if (!st.dirty || !st.visible || st.width < 1 || st.height < 1) continue;
       st.dirty = false;
@@ -177,14 +182,11 @@ class SharedRenderer {
       const data = packFrame(flat);
       frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, data, labels, rings });
       transfer.push(data.buffer);
-      if (!st.drawn) first.push(view);
-      st.drawn = true;
     }
     const { geometries, drop } = this.flattener.take();
     if (!frames.length && !geometries.length && !drop.length) return;
     this.post({ type: 'frame', geometries, drop, views: frames }, transfer);
     if (frames.length) this.frames++;
-    for (const view of first) view.drawn();
   };
 
   /** Whether the draw thread is a worker (false: the draw code runs in the page, whose main thread then holds the

@@ -26,7 +26,7 @@ export interface SceneHost {
   failed(reason: string): void;
   /** It is back: build again. */
   restored(): void;
-  /** The view's first frame has gone to the draw thread: the view can take the still's place. */
+  /** The draw thread has put the view's first picture on its canvas: the view can take the still's place. */
   drawn(): void;
 }
 
@@ -202,9 +202,9 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   // stage's first size and visibility callbacks and a frame (70–400 ms after mounting here, under load), and in
   // between a press, a tap or a focus ring would otherwise land at the stage's corner (measured: CI's drag test
   // once pressed there and orbited instead).
-  let firstFrame = false;
+  let framesPlaceHandles = false;
   const placeHandlesBeforeFirstFrame = () => {
-    if (firstFrame || !handles.length) return;
+    if (framesPlaceHandles || !handles.length) return;
     const r = host.stage.getBoundingClientRect();
     if (r.width < 1 || r.height < 1) return;
     setAspect(r.width, r.height);
@@ -225,6 +225,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     beforeRender(w, h) {
       setAspect(w, h);
       syncOverlay(w, h);
+      framesPlaceHandles = true;
     },
     overlay(labels, rings) {
       for (const l of kit.labels) {
@@ -242,7 +243,6 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       host.failed(reason);
     },
     drawn() {
-      firstFrame = true;
       host.drawn();
     },
   };

@@ -146,4 +146,34 @@ describe('a figure’s canvas', () => {
       await context.close();
     }
   });
+
+  it('the stage is never empty while a figure comes to life: the still shows until the view has its first picture', async () => {
+    // Screenshots of the stage from the moment it is live until a few after the view took the still's place; each is
+    // compared with the stage with neither the still nor the view (its background only), which none may equal.
+    const context = await browser().newContext({ viewport: { width: 640, height: 800 } });
+    try {
+      const page = await context.newPage();
+      await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      await page.waitForFunction(() => (document.querySelector('tg-figure') as HTMLElement & { status: string } | null)?.status === 'live', null, { timeout: 30_000, polling: 'raf' });
+      const stage = await stageBox(page);
+      const clip = { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 };
+      const drawn = () => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.classList.contains('drawn'));
+      const shots: { shot: Buffer; drawn: boolean }[] = [];
+      for (let after = 0; after < 3 && shots.length < 60; ) {
+        const d = await drawn();
+        shots.push({ shot: await page.screenshot({ clip }), drawn: d });
+        if (d) after++;
+      }
+      await page.evaluate(() => {
+        const root = document.querySelector('tg-figure')!.shadowRoot!;
+        for (const el of root.querySelectorAll<HTMLElement>('.still, canvas.view')) el.style.visibility = 'hidden';
+      });
+      await twoFrames(page);
+      const empty = await page.screenshot({ clip });
+      expect(shots.filter((s) => s.drawn).length, 'the view took the still’s place').toBe(3);
+      for (const [i, s] of shots.entries()) expect(s.shot.equals(empty), `shot ${i} (${s.drawn ? 'view' : 'still'}): the stage is not empty`).toBe(false);
+    } finally {
+      await context.close();
+    }
+  });
 });

@@ -24,6 +24,8 @@ interface View {
   /** A 'bitmaprenderer' context when the GL canvas can hand over its picture, else a '2d' one. */
   bitmap: ImageBitmapRenderingContext | null;
   ctx: Ctx2D | null;
+  /** It has had a picture (the page is told once: 'drawn'). */
+  shown: boolean;
 }
 
 export class DrawCore {
@@ -132,11 +134,11 @@ export class DrawCore {
   private addView(id: number, canvas: AnyCanvas): void {
     if (this.handsOver) {
       const bitmap = (canvas as HTMLCanvasElement).getContext('bitmaprenderer');
-      if (bitmap) this.views.set(id, { canvas, bitmap, ctx: null });
+      if (bitmap) this.views.set(id, { canvas, bitmap, ctx: null, shown: false });
       return;
     }
     const ctx = (canvas as HTMLCanvasElement).getContext('2d', { alpha: true }) as Ctx2D | null;
-    if (ctx) this.views.set(id, { canvas, bitmap: null, ctx });
+    if (ctx) this.views.set(id, { canvas, bitmap: null, ctx, shown: false });
   }
 
   private frame(geometries: GeometryData[], drop: number[], views: PackedView[]): void {
@@ -203,6 +205,7 @@ export class DrawCore {
       this.resize(needW, needH);
     }
     let drew = 0;
+    let first: number[] | null = null;
     for (const f of this.pending.values()) {
       const view = this.views.get(f.id);
       if (!view) continue; // its canvas is gone (or never came): nothing to draw into
@@ -224,9 +227,12 @@ export class DrawCore {
         view.ctx.drawImage(this.canvas, 0, this.glHeight - bh, bw, bh, 0, 0, bw, bh);
       }
       drew++;
+      if (!view.shown) (first ??= []).push(f.id);
+      view.shown = true;
     }
     this.pending.clear();
     if (drew) this.frames++;
+    if (first) this.post({ type: 'drawn', ids: first });
   }
 
   private resize(w: number, h: number): void {

@@ -157,4 +157,6 @@ export type FromDraw =
   | { type: 'failed'; reason: string }
   | { type: 'lost' }
   | { type: 'restored' }
+  /** These views have their first picture (on their canvases, handed over): each is told once. */
+  | { type: 'drawn'; ids: number[] }
   | ({ type: 'stats' } & DrawStats);
