@@ -71,7 +71,8 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .segmented button:first-child { border-radius: 5px 0 0 5px; margin-left: 0; }
 .segmented button:last-child { border-radius: 0 5px 5px 0; }
 .slider { display: inline-flex; align-items: center; gap: 0.5em; }
-.slider input { width: 10em; accent-color: var(--accent); }
+/* A 24 px target (WCAG 2.2's minimum, for fingers) round the 16 px control, in the same 16 px of the row. */
+.slider input { width: 10em; height: 24px; margin-block: -4px; accent-color: var(--accent); }
 .readout { display: inline-block; min-width: 3.2em; text-align: end; font-variant-numeric: tabular-nums; }
 .m { font-family: Georgia, "Times New Roman", serif; font-style: italic; }
 .m b { font-style: normal; }

@@ -367,3 +367,43 @@ describe('reflow: 320 px and 200 % zoom', () => {
     }, 120_000);
   }
 });
+
+describe('targets for fingers: a phone at 360 px', () => {
+  it('every control of every figure is at least 24 × 24 CSS px (WCAG 2.2’s minimum target size), and no two overlap', async () => {
+    const w = await open(site, { viewport: { width: 360, height: 740 }, isMobile: true, hasTouch: true, deviceScaleFactor: 2, colorScheme: 'light' });
+    try {
+      const statuses = await mountEveryFigure(w.page);
+      expect(Object.values(statuses).filter((s) => s === 'live').length, JSON.stringify(statuses)).toBe(13);
+      const found = await w.page.evaluate(() => {
+        const small: string[] = [];
+        const overlaps: string[] = [];
+        let controls = 0;
+        for (const f of document.querySelectorAll('tg-figure')) {
+          const name = f.getAttribute('name');
+          const els = [...f.shadowRoot!.querySelectorAll<HTMLElement>('button, input, select, .handle')]
+            .map((e) => ({ e, r: e.getBoundingClientRect() }))
+            .filter(({ e, r }) => r.width > 0 && r.height > 0 && getComputedStyle(e).visibility !== 'hidden');
+          controls += els.length;
+          for (const { e, r } of els) {
+            const what = `${name}: ${e.tagName.toLowerCase()} “${(e.getAttribute('aria-label') ?? e.textContent ?? '').trim().slice(0, 24)}”`;
+            if (r.width < 24 || r.height < 24) small.push(`${what} ${r.width.toFixed(1)} × ${r.height.toFixed(1)}`);
+          }
+          // A segmented control's buttons share their 1 px border; a handle lies over the 3-D view, not over a control.
+          for (let i = 0; i < els.length; i++) for (let j = i + 1; j < els.length; j++) {
+            const a = els[i]!.r, b = els[j]!.r;
+            const ox = Math.min(a.right, b.right) - Math.max(a.left, b.left), oy = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+            if (ox > 1.5 && oy > 1.5) overlaps.push(`${name}: ${els[i]!.e.tagName.toLowerCase()} and ${els[j]!.e.tagName.toLowerCase()} overlap ${ox.toFixed(1)} × ${oy.toFixed(1)}`);
+          }
+        }
+        return { small, overlaps, controls };
+      });
+      console.log(`[a11y] phone 360 px: ${found.controls} figure controls checked`);
+      expect(found.controls).toBeGreaterThan(60);
+      expect(found.small).toEqual([]);
+      expect(found.overlaps).toEqual([]);
+      expect(w.problems).toEqual([]);
+    } finally {
+      await w.close();
+    }
+  }, 300_000);
+});
