@@ -156,14 +156,20 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   const boxes: LabelBox[] = [];
   const fronts: boolean[] = [];
   const box = (i: number) => (boxes[i] ??= { x: 0, y: 0, w: 0, h: 0 });
-  const syncOverlay = (w: number, h: number) => {
-    const labels = kit.labels;
-    for (const l of labels) l.measure(w);
-    let k = 0;
+  /** Each handle's knob on a stage of w × h CSS px (its x, y). */
+  const projectHandles = (w: number, h: number) => {
     for (const hd of handles) {
       project(hd.world, _v1, w, h);
       hd.x = _v1.x;
       hd.y = _v1.y;
+    }
+  };
+  const syncOverlay = (w: number, h: number) => {
+    const labels = kit.labels;
+    for (const l of labels) l.measure(w);
+    projectHandles(w, h);
+    let k = 0;
+    for (const hd of handles) {
       if (hd === dragged() || hd.el.matches(':focus-visible')) {
         const b = box(k++);
         b.x = hd.x;
@@ -208,11 +214,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     const r = host.stage.getBoundingClientRect();
     if (r.width < 1 || r.height < 1) return;
     setAspect(r.width, r.height);
-    for (const hd of handles) {
-      project(hd.world, _v1, r.width, r.height);
-      hd.x = _v1.x;
-      hd.y = _v1.y;
-    }
+    projectHandles(r.width, r.height);
     moveHandleElements();
   };
 
