@@ -17,6 +17,7 @@ export class MessageStrip {
   private readonly more: HTMLButtonElement;
   private readonly resize: ResizeObserver | null;
   private checkQueued = 0;
+  private shown: StripKind = 'hint';
 
   constructor() {
     this.msg = h('span', { class: 'msg' });
@@ -31,6 +32,7 @@ export class MessageStrip {
 
   /** Shows a message of a kind ('' for none); an alert is a role="alert" region, anything else role="status". */
   show(text: string, kind: StripKind): void {
+    this.shown = kind;
     this.strip.className = kind === 'hint' ? 'strip' : `strip ${kind}`;
     this.strip.setAttribute('role', kind === 'alert' ? 'alert' : 'status');
     if (this.msg.textContent !== text) this.msg.textContent = text;
@@ -39,8 +41,9 @@ export class MessageStrip {
     this.queueCheck();
   }
 
+  /** What it shows now (kept, not read back from the DOM: every change of state, each pointer move of a drag, asks). */
   get kind(): StripKind {
-    return this.strip.classList.contains('alert') ? 'alert' : this.strip.classList.contains('notice') ? 'notice' : 'hint';
+    return this.shown;
   }
 
   get isOpen(): boolean {

@@ -28,7 +28,7 @@ import type { Palette } from '../embed/palette.ts';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { applyMatrix, toVector3 } from './adapter.ts';
 import { measureLabel } from './draw/label-paint.ts';
-import type { LabelDraw, LabelRun } from './draw/protocol.ts';
+import type { LabelPlacement, LabelRun, LabelStyle } from './draw/protocol.ts';
 
 type ColorName = keyof Palette;
 
@@ -140,6 +140,8 @@ export class Label {
   private y = 0;
   private shown = false;
   private readonly palette: Palette;
+  /** How it looked in the last frame drawn: the same object while nothing about its look changes. */
+  private style: LabelStyle | null = null;
 
   constructor(palette: Palette, text: string, color: ColorName) {
     this.palette = palette;
@@ -155,7 +157,7 @@ export class Label {
   /** The label's text as runs (e.g. an italic R then a bold x). */
   setRuns(runs: LabelRun[]): void {
     if (sameRuns(runs, this.runs)) return;
-    this.runs = runs;
+    this.runs = runs.map((r) => ({ ...r })); // its own copy: a style sent to the draw thread must not change later
     this.measured = false;
   }
 
@@ -205,19 +207,19 @@ export class Label {
     this.shown = this.visible && inFront && this.text.trim() !== '';
   }
 
-  /** Where and how it is drawn this frame; null when it is not shown. */
-  draw(): LabelDraw | null {
+  /** Where and how it is drawn this frame; null when it is not shown. Its style is the object of the last frame
+   *  when nothing about its look has changed (the renderer sends the draw thread each style object once). */
+  draw(): LabelPlacement | null {
     if (!this.shown) return null;
-    return {
-      x: this.x,
-      y: this.y,
-      runs: this.runs,
-      font: this.resolvedFont,
-      color: this.palette[this.colorName],
-      backdrop: this.backdrop ? withAlpha(this.palette.stage, 0.78) : null,
-      lit: this.lit ? this.palette.highlight : null,
-      ...this.shape(),
-    };
+    const color = this.palette[this.colorName];
+    const backdrop = this.backdrop ? withAlpha(this.palette.stage, 0.78) : null;
+    const lit = this.lit ? this.palette.highlight : null;
+    const s = this.style;
+    if (!s || s.runs !== this.runs || s.font !== this.resolvedFont || s.color !== color || s.backdrop !== backdrop || s.lit !== lit ||
+      s.padX !== this.padX || s.padY !== this.padY || s.lineHeight !== this.lineHeight) {
+      this.style = { runs: this.runs, font: this.resolvedFont, color, backdrop, lit, ...this.shape() };
+    }
+    return { x: this.x, y: this.y, style: this.style! };
   }
 
   private shape(): { padX?: number; padY?: number; lineHeight?: number } {

@@ -14,7 +14,8 @@ import type { Camera, Scene } from 'three';
 import { Flattener } from './draw/flatten.ts';
 import { startDrawThread } from './draw/port.ts';
 import { packFrame } from './draw/pack.ts';
-import { NO_WEBGL, type DrawStats, type FromDraw, type LabelDraw, type PackedView, type RingDraw, type ToDraw } from './draw/protocol.ts';
+import { LabelStyleNames } from './draw/label-styles.ts';
+import { NO_WEBGL, type DrawStats, type FromDraw, type LabelPlacement, type PackedView, type RingDraw, type ToDraw } from './draw/protocol.ts';
 
 export interface RenderView {
   /** The element whose box the view fills, and the canvas in it that shows the view (given to the draw thread). */
@@ -24,8 +25,9 @@ export interface RenderView {
   readonly camera: Camera;
   /** Called each frame the view is drawn, with its CSS size, before flattening (update the camera, the overlay). */
   beforeRender(width: number, height: number): void;
-  /** The labels and rings to draw over the picture this frame (after beforeRender). */
-  overlay(labels: LabelDraw[], rings: RingDraw[]): void;
+  /** The labels and rings to draw over the picture this frame (after beforeRender). A label that looks the same as
+   *  in the last frame keeps its style object (the draw thread is sent each style once: draw/label-styles.ts). */
+  overlay(labels: LabelPlacement[], rings: RingDraw[]): void;
   /** Called once, when the draw thread has put the view's first picture on its canvas (until then it is empty). */
   drawn(): void;
   /** Context lost: stop drawing, show the still (and ask whenRestored() to be told when it is back). */
@@ -49,6 +51,7 @@ class SharedRenderer {
   private readonly views = new Map<RenderView, ViewState>();
   private readonly restoreWaiters = new Set<() => void>();
   private readonly flattener = new Flattener();
+  private readonly labelStyles = new LabelStyleNames();
   private readonly statsWaiters: ((s: DrawStats) => void)[] = [];
   private readonly visibility: IntersectionObserver;
   private readonly port = startDrawThread();
@@ -172,20 +175,21 @@ class SharedRenderer {
     const pr = Math.min(window.devicePixelRatio || 1, 2);
     const frames: PackedView[] = [];
     const transfer: Transferable[] = [];
+    this.labelStyles.startFrame();
     for (const [view, st] of this.views) {
       if (!st.dirty || !st.visible || st.width < 1 || st.height < 1) continue;
       st.dirty = false;
       view.beforeRender(st.width, st.height);
       const flat = this.flattener.flatten(view.scene, view.camera);
-      const labels: LabelDraw[] = [], rings: RingDraw[] = [];
+      const labels: LabelPlacement[] = [], rings: RingDraw[] = [];
       view.overlay(labels, rings);
       const data = packFrame(flat);
-      frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, data, labels, rings });
+      frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, data, labels: this.labelStyles.place(labels), rings });
       transfer.push(data.buffer);
     }
     const { geometries, drop } = this.flattener.take();
     if (!frames.length && !geometries.length && !drop.length) return;
-    this.post({ type: 'frame', geometries, drop, views: frames }, transfer);
+    this.post({ type: 'frame', geometries, drop, ...this.labelStyles.take(), views: frames }, transfer);
     if (frames.length) this.frames++;
   };
 

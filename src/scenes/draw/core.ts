@@ -9,6 +9,7 @@
 import { GLRenderer } from './gl.ts';
 import { SpriteLayer } from './sprites.ts';
 import { unpackFrame } from './pack.ts';
+import { LabelStyleTable } from './label-styles.ts';
 import { drawPixelRatio, isSoftwareRenderer, Pace, SETTLE_MS } from './pace.ts';
 import { NO_WEBGL, startFailure, type FromDraw, type GeometryData, type PackedView, type ToDraw, type ViewFrame } from './protocol.ts';
 
@@ -43,6 +44,8 @@ export class DrawCore {
   /** Whether the GL is a software rasterizer (pace.ts: moving views are then drawn with fewer pixels). */
   private readonly software: boolean = false;
   private readonly pace = new Pace();
+  /** The label styles the page has sent (frames name them by number). */
+  private readonly labelStyles = new LabelStyleTable();
   /** Views whose pending frame is part of a stream (a drag, Play). */
   private readonly moving = new Set<number>();
   /** Each view's last frame, and the timer that draws it again sharp once a view drawn with fewer pixels stops. */
@@ -111,7 +114,10 @@ export class DrawCore {
           clearTimeout(this.settleTimers.get(msg.id));
           this.settleTimers.delete(msg.id);
           break;
-        case 'frame': this.frame(msg.geometries, msg.drop, msg.views); break;
+        case 'frame':
+          this.labelStyles.learn(msg.styles, msg.resetStyles);
+          this.frame(msg.geometries, msg.drop, msg.views);
+          break;
         case 'lose':
           if (this.gl && !this.gl.isContextLost()) this.loseExt?.loseContext();
           break;
@@ -149,8 +155,8 @@ export class DrawCore {
     for (const id of drop) r.dropGeometry(id);
     const now = performance.now();
     for (const v of views) {
-      const { data, ...rest } = v;
-      const f = unpackFrame(data, rest);
+      const { data, labels, ...rest } = v;
+      const f = unpackFrame(data, { ...rest, labels: this.labelStyles.labels(labels) });
       if (!f) continue;
       this.pending.set(v.id, f);
       this.last.set(v.id, f);

@@ -1,7 +1,7 @@
 // A view's frame as one Float32Array, sent to the draw thread by transfer (no copy) instead of as objects: the
 // structured clone of a frame's ~30 items, each with its material and arrays, cost the page 0.4 ms a frame
 // (measured in a drag of the flagship), more than everything else the page does for a frame put together. The draw
-// thread unpacks it into a ViewFrame. The labels and rings stay objects: a handful of small ones.
+// thread unpacks it into a ViewFrame. The labels go as numbers beside it (label-styles.ts); the rings stay objects.
 //
 // Layout: [0, 16) view matrix, [16, 32) projection, [32, 41) ambient, light direction, light colour, then per item
 // ITEM floats: geometry, mode, start, count, lit, colour (3), emissive (3), opacity, transparent, depthTest,

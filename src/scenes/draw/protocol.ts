@@ -75,10 +75,9 @@ export interface LabelRun {
   newline?: boolean;
 }
 
-/** A label drawn over the picture: a rounded backdrop and its text, centred at (x, y) in CSS px. */
-export interface LabelDraw {
-  x: number;
-  y: number;
+/** How a label looks: its text and the rest of its style, everything but where it is. The page sends each style
+ *  once and then names it by a number (label-styles.ts). */
+export interface LabelStyle {
   runs: LabelRun[];
   /** The CSS font of the label (the figure's `.label` font unless the figure set its own). */
   font: string;
@@ -91,6 +90,27 @@ export interface LabelDraw {
   /** Padding, px (default 3 across, 1 down: the `.label` rule). */
   padX?: number;
   padY?: number;
+}
+
+/** A label drawn over the picture: a rounded backdrop and its text, centred at (x, y) in CSS px. */
+export interface LabelDraw extends LabelStyle {
+  x: number;
+  y: number;
+  /** Its style as a string, made once per style by the draw thread (label-styles.ts styleKey): its texture's name. */
+  key?: string;
+}
+
+/** A label as a figure places it each frame: where, and a style object it keeps while the label looks the same. */
+export interface LabelPlacement {
+  x: number;
+  y: number;
+  style: LabelStyle;
+}
+
+/** A style the draw thread has not been told yet, with the number frames name it by. */
+export interface LabelStyleDef {
+  id: number;
+  style: LabelStyle;
 }
 
 /** The ring round a handle being dragged (in CSS px): the ring `.handle:focus-visible::after` draws at rest. */
@@ -120,16 +140,18 @@ export interface ViewFrame {
   rings: RingDraw[];
 }
 
-/** A ViewFrame as sent: its camera, lights and items packed in one array (src/scenes/draw/pack.ts). */
-export type PackedView = Omit<ViewFrame, 'matrices' | 'ambient' | 'lightDirection' | 'lightColor' | 'items'> & { data: Float32Array };
+/** A ViewFrame as sent: its camera, lights and items packed in one array (src/scenes/draw/pack.ts), and its labels as
+ *  x, y and style number, three numbers a label (label-styles.ts). */
+export type PackedView = Omit<ViewFrame, 'matrices' | 'ambient' | 'lightDirection' | 'lightColor' | 'items' | 'labels'> & { data: Float32Array; labels: Float64Array };
 
 export type ToDraw =
   /** A figure's canvas (transferred when in a worker). Sent before its first frame. */
   | { type: 'view'; id: number; canvas: OffscreenCanvas | HTMLCanvasElement }
   /** The figure is gone: forget its canvas. */
   | { type: 'drop-view'; id: number }
-  /** New or changed geometries, geometries no longer used, and the views to draw now. */
-  | { type: 'frame'; geometries: GeometryData[]; drop: number[]; views: PackedView[] }
+  /** New or changed geometries, geometries no longer used, label styles not sent before (after forgetting all those
+   *  sent before, when `resetStyles`), and the views to draw now. */
+  | { type: 'frame'; geometries: GeometryData[]; drop: number[]; styles: LabelStyleDef[]; resetStyles: boolean; views: PackedView[] }
   /** Tests: lose the context (WEBGL_lose_context), or restore it. */
   | { type: 'lose' }
   | { type: 'restore' }
