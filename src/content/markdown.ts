@@ -570,8 +570,9 @@ function containerOpen(tokens: Token[], idx: number, _o: unknown, envArg: unknow
     return (
       `<figure class="figure" id="fig-${name}"><tg-figure name="${name}">` +
       // The light still and the dark one; chapter.css shows the one of the page's theme (the light one in print).
-      `<img class="tg-still" src="stills/${name}.png" alt="${alt}" width="${STILL_W}" height="${STILL_H}" loading="lazy" decoding="async">` +
-      `<img class="tg-still-dark" src="stills/${name}-dark.png" alt="${alt}" width="${STILL_W}" height="${STILL_H}" loading="lazy" decoding="async">` +
+      // The chapter's own set, drawn for a stage of the chapter's width (tests/browser/figures-stills.test.ts).
+      `<img class="tg-still" src="stills/chapter/${name}.png" alt="${alt}" width="${STILL_W}" height="${STILL_H}" loading="lazy" decoding="async">` +
+      `<img class="tg-still-dark" src="stills/chapter/${name}-dark.png" alt="${alt}" width="${STILL_W}" height="${STILL_H}" loading="lazy" decoding="async">` +
       `</tg-figure><figcaption>\n`
     );
   }

@@ -53,8 +53,9 @@ describe('the chapter shows the still of its theme', () => {
       const w = await open('', { colorScheme: scheme });
       try {
         expect(await seeStill(w.page, 'fig-scale')).toBe(scheme);
-        const other = scheme === 'dark' ? 'scale.png' : 'scale-dark.png';
-        expect(w.stills).toContain(scheme === 'dark' ? 'scale-dark.png' : 'scale.png');
+        // The chapter's own set (public/stills/chapter/, drawn for a stage of the chapter's width).
+        const other = scheme === 'dark' ? 'chapter/scale.png' : 'chapter/scale-dark.png';
+        expect(w.stills).toContain(scheme === 'dark' ? 'chapter/scale-dark.png' : 'chapter/scale.png');
         expect(w.stills).not.toContain(other);
         expect(w.errors).toEqual([]);
       } finally {

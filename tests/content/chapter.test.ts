@@ -89,8 +89,8 @@ describe('figures, errata and step cards', () => {
       const at = chapter.html.indexOf(`<figure class="figure" id="fig-${f.name}">`);
       expect(at, f.name).toBeGreaterThanOrEqual(0);
       const html = chapter.html.slice(at, chapter.html.indexOf('</figure>', at));
-      expect(html).toMatch(new RegExp(`<img class="tg-still" src="stills/${f.name}\\.png" alt="[^"]{12,}" width="800" height="600" loading="lazy" decoding="async">`));
-      expect(html).toMatch(new RegExp(`<img class="tg-still-dark" src="stills/${f.name}-dark\\.png" alt="[^"]{12,}" width="800" height="600" loading="lazy" decoding="async">`));
+      expect(html).toMatch(new RegExp(`<img class="tg-still" src="stills/chapter/${f.name}\\.png" alt="[^"]{12,}" width="800" height="600" loading="lazy" decoding="async">`));
+      expect(html).toMatch(new RegExp(`<img class="tg-still-dark" src="stills/chapter/${f.name}-dark\\.png" alt="[^"]{12,}" width="800" height="600" loading="lazy" decoding="async">`));
       expect(html).toContain('<figcaption>');
       expect(f.caption.length).toBeGreaterThan(12);
     }

@@ -51,7 +51,7 @@ describe('a correct chapter (fixtures/good)', () => {
 
   it('renders a figure with its still picture (caption as plain alt text) and its caption', () => {
     expect(c.html).toContain(
-      '<figure class="figure" id="fig-frame"><tg-figure name="frame"><img class="tg-still" src="stills/frame.png" alt="The frame ⟨ t, u, v ⟩ built from v." width="800" height="600" loading="lazy" decoding="async"><img class="tg-still-dark" src="stills/frame-dark.png" alt="The frame ⟨ t, u, v ⟩ built from v." width="800" height="600" loading="lazy" decoding="async"></tg-figure><figcaption>',
+      '<figure class="figure" id="fig-frame"><tg-figure name="frame"><img class="tg-still" src="stills/chapter/frame.png" alt="The frame ⟨ t, u, v ⟩ built from v." width="800" height="600" loading="lazy" decoding="async"><img class="tg-still-dark" src="stills/chapter/frame-dark.png" alt="The frame ⟨ t, u, v ⟩ built from v." width="800" height="600" loading="lazy" decoding="async"></tg-figure><figcaption>',
     );
     expect(c.figures).toEqual([{ name: 'frame', id: 'fig-frame', file: shown('good', '02-first.md'), line: 15, caption: 'The frame ⟨ t, u, v ⟩ built from v.' }]);
   });
