@@ -142,9 +142,12 @@ export class Label {
   private readonly palette: Palette;
   /** How it looked in the last frame drawn: the same object while nothing about its look changes. */
   private style: LabelStyle | null = null;
+  /** Its backdrop's colour (the palette's stage colour at 78 %), made once rather than each frame. */
+  private readonly backdropColor: string;
 
   constructor(palette: Palette, text: string, color: ColorName) {
     this.palette = palette;
+    this.backdropColor = withAlpha(palette.stage, 0.78);
     this.colorName = color;
     this.setText(text);
   }
@@ -212,7 +215,7 @@ export class Label {
   draw(): LabelPlacement | null {
     if (!this.shown) return null;
     const color = this.palette[this.colorName];
-    const backdrop = this.backdrop ? withAlpha(this.palette.stage, 0.78) : null;
+    const backdrop = this.backdrop ? this.backdropColor : null;
     const lit = this.lit ? this.palette.highlight : null;
     const s = this.style;
     if (!s || s.runs !== this.runs || s.font !== this.resolvedFont || s.color !== color || s.backdrop !== backdrop || s.lit !== lit ||

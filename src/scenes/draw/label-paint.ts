@@ -2,12 +2,12 @@
 // quoted below was their `.label` rule) and as the `.handle` ring does (src/embed/styles.ts). The page measures with
 // it (to lay the labels out) and the draw thread paints with it, so both sides agree on every box. Pure: no DOM,
 // works on an OffscreenCanvas in a worker.
-import type { LabelDraw, LabelRun, RingDraw } from './protocol.ts';
+import type { LabelRun, LabelStyle, RingDraw } from './protocol.ts';
 
 type Ctx2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
 
 /** A label's box apart from its text: padding (`.label { padding: 1px 3px }`) and the pitch of its lines. */
-export type LabelShape = Pick<LabelDraw, 'padX' | 'padY' | 'lineHeight'>;
+export type LabelShape = Pick<LabelStyle, 'padX' | 'padY' | 'lineHeight'>;
 
 const PAD_X = 3;
 const PAD_Y = 1;
@@ -166,7 +166,7 @@ export function measureLabel(ctx: Ctx2D, runs: LabelRun[], font: string, shape: 
 }
 
 /** Paints a label centred at (label.x, label.y), in CSS px (the caller's transform maps them to device pixels). */
-export function paintLabel(ctx: Ctx2D, label: LabelDraw): void {
+export function paintLabel(ctx: Ctx2D, label: LabelStyle & { x: number; y: number }): void {
   const l = layout(ctx, label.runs, label.font, label);
   const left = label.x - l.width / 2, top = label.y - l.height / 2;
   if (label.backdrop) {

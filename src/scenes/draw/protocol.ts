@@ -97,7 +97,7 @@ export interface LabelDraw extends LabelStyle {
   x: number;
   y: number;
   /** Its style as a string, made once per style by the draw thread (label-styles.ts styleKey): its texture's name. */
-  key?: string;
+  key: string;
 }
 
 /** A label as a figure places it each frame: where, and a style object it keeps while the label looks the same. */

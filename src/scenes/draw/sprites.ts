@@ -5,7 +5,6 @@
 // thread 0.5–0.7 ms a move of the flagship's drag on this 2-core machine (the GPU process shares its cores).
 import { compile } from './gl.ts';
 import { measureLabel, paintLabel, paintRing } from './label-paint.ts';
-import { styleKey } from './label-styles.ts';
 import type { LabelDraw, RingDraw } from './protocol.ts';
 
 type AnyCanvas = OffscreenCanvas | HTMLCanvasElement;
@@ -98,7 +97,7 @@ export class SpriteLayer {
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA); // the textures are premultiplied
     gl.activeTexture(gl.TEXTURE0);
-    for (const l of labels) this.place(this.sprite(`L${pr}|${l.key ?? styleKey(l)}`, pr, (ctx, cx, cy) => paintLabel(ctx, { ...l, x: cx, y: cy }), () => {
+    for (const l of labels) this.place(this.sprite(`L${pr}|${l.key}`, pr, (ctx, cx, cy) => paintLabel(ctx, { ...l, x: cx, y: cy }), () => {
       const s = measureLabel(this.ctx, l.runs, l.font, l);
       return [s.width + 2 * MARGIN, s.height + 2 * MARGIN];
     }), l.x, l.y, pr);
