@@ -1,4 +1,5 @@
 // Tiny DOM helpers for figure panels: build elements from data without innerHTML, plus the standard controls.
+import { baselineMark, PaintedBox, registerPaintable } from './painted-text.ts';
 
 type Attrs = Record<string, string | number | boolean | null | undefined>;
 type Child = Node | string | null | undefined | false;
@@ -150,15 +151,33 @@ export function segmented<V extends string | number>(label: string, options: rea
 export function liveText(cls = '', width?: string): { el: HTMLElement; set(text: string): void } {
   const text = document.createTextNode('');
   const el = h('span', { class: width ? `${cls} fixed` : cls }, text);
-  if (width) el.style.width = width;
   let last = '';
+  // A fixed-width text can be painted while its figure streams (painted-text.ts).
+  const mark = width ? baselineMark() : null;
+  if (mark) el.append(mark);
+  const write = () => {
+    if (text.parentNode !== el) el.replaceChildren(...(mark ? [text, mark] : [text])); // someone wrote el.textContent directly
+    if (text.nodeValue !== last) text.nodeValue = last;
+  };
+  const painter = mark ? new PaintedBox(el, () => [el], mark) : null;
+  if (width) el.style.width = width;
+  if (painter) {
+    registerPaintable(el, {
+      beginPaint: () => painter.begin([last]),
+      endPaint: () => {
+        if (!painter.painting) return;
+        write();
+        painter.end();
+      },
+    });
+  }
   return {
     el,
     set(t) {
       if (t === last) return;
       last = t;
-      if (text.parentNode !== el) el.replaceChildren(text); // someone wrote el.textContent directly
-      text.nodeValue = t;
+      if (painter?.painting) painter.draw([t], [0]);
+      else write();
     },
   };
 }

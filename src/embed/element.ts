@@ -10,6 +10,7 @@ import type { ThemeName } from './palette.ts';
 import { applyPartial, formatField, parseField, quote, type AnyState, type Schema, type Vec3Value } from './schema.ts';
 import { STYLES } from './styles.ts';
 import { observeProximity, unobserveProximity } from './proximity.ts';
+import { paintablesIn, type Paintable } from './painted-text.ts';
 import { startDrawThread } from '../scenes/draw/port.ts';
 
 type FigureModule = { default: FigureDefinition };
@@ -24,6 +25,11 @@ const darkQuery = typeof matchMedia === 'function' ? matchMedia('(prefers-color-
 const DEG = Math.PI / 180;
 /** How often a stream of changes (a drag, Play) refreshes the panel's numbers: 5 a second. */
 const PANEL_MS = 200;
+/** A stream has ended (its numbers go back into the DOM, painted-text.ts) once no change has come for this long (less
+ * than the live region's wait after a drag, so what it says and what the DOM holds agree) … */
+const STREAM_REST_MS = 500;
+/** … or, for Play, which never rests, this often: what assistive technology reads is never older. */
+const STREAM_SYNC_MS = 1000;
 
 const themeQueue = new Set<TgFigure>();
 
@@ -67,6 +73,11 @@ export class TgFigure extends HTMLElement {
   private panel: FigurePanel<AnyState, unknown> | null = null;
   private panelAt = -Infinity;
   private panelTimer = 0;
+  /** The panel's boxes painted during the current stream (null: none is, the DOM shows the numbers). */
+  private painted: Paintable[] | null = null;
+  private paintedAt = 0;
+  private streamAt = 0;
+  private restTimer = 0;
   private mounted: MountedScene | null = null;
   /** True while a theme change rebuilds the scene (its still is not fetched for that moment). */
   private remounting = false;
@@ -186,6 +197,7 @@ export class TgFigure extends HTMLElement {
     this.stopPlaying();
     clearTimeout(this.panelTimer);
     this.panelTimer = 0;
+    this.endStream();
     this.unmountScene();
     this.near = this.visible = false;
   }
@@ -310,21 +322,58 @@ export class TgFigure extends HTMLElement {
   /**
    * The scene follows every change at once. The panel's numbers follow a stream of changes (a drag, Play) at most
    * PANEL_MS apart, and always end on the last state: digits that change faster cannot be read, and each refresh is
-   * a layout and a paint of the panel in the frame the reader is dragging in. Any other change refreshes it now.
+   * a layout and a paint of the panel in the frame the reader is dragging in. During a stream the fixed-size number
+   * boxes are painted rather than written (painted-text.ts). Any other change ends the stream and refreshes now.
    */
   private render(source: Source = 'api'): void {
     this.mounted?.update(this.current, this.derived);
     if (!this.panel) return;
     const now = performance.now();
-    if ((source === 'pointer' || source === 'tick') && now - this.panelAt < PANEL_MS) {
-      if (!this.panelTimer) this.panelTimer = window.setTimeout(this.refreshPanel, PANEL_MS - (now - this.panelAt));
-      return;
+    if (source === 'pointer' || source === 'tick') {
+      this.noteStream(now, source);
+      if (now - this.panelAt < PANEL_MS) {
+        if (!this.panelTimer) this.panelTimer = window.setTimeout(this.refreshPanel, PANEL_MS - (now - this.panelAt));
+        return;
+      }
+    } else {
+      this.endStream();
     }
     this.refreshPanel();
   }
 
+  /** A change of a stream: paint the panel's boxes from now on, until the stream rests (STREAM_REST_MS). */
+  private noteStream(now: number, source: Source): void {
+    this.streamAt = now;
+    if (source === 'tick' && this.painted && now - this.paintedAt >= STREAM_SYNC_MS) this.endStream(); // the DOM catches up
+    if (!this.painted) {
+      this.painted = paintablesIn(this.below).filter((p) => p.beginPaint());
+      this.paintedAt = now;
+    }
+    if (!this.restTimer) this.restTimer = window.setTimeout(this.rest, STREAM_REST_MS);
+  }
+
+  private readonly rest = (): void => {
+    this.restTimer = 0;
+    const quiet = performance.now() - this.streamAt;
+    if (quiet < STREAM_REST_MS) {
+      this.restTimer = window.setTimeout(this.rest, STREAM_REST_MS - quiet);
+      return;
+    }
+    this.flushPanel();
+  };
+
+  /** The stream's last numbers go into the DOM, which shows them again. */
+  private endStream(): void {
+    clearTimeout(this.restTimer);
+    this.restTimer = 0;
+    const painted = this.painted;
+    this.painted = null;
+    if (painted) for (const p of painted) p.endPaint();
+  }
+
   private readonly flushPanel = (): void => {
     if (this.panelTimer) this.refreshPanel();
+    this.endStream();
   };
 
   private readonly refreshPanel = (): void => {

@@ -1,5 +1,7 @@
-// A live matrix: a bracketed grid of fixed-width cells built once; updates write textContent only (no re-typesetting).
+// A live matrix: a bracketed grid of fixed-width cells built once; updates write textContent only (no re-typesetting),
+// or, while its figure streams (a drag, Play), paint the cells' texts over the grid (painted-text.ts).
 import { fmt, h } from './dom.ts';
+import { baselineMark, PaintedBox, registerPaintable, type Paintable } from './painted-text.ts';
 
 export interface MatrixViewOptions {
   /** Caption before the matrix, e.g. a node reading "R(θ, v) =". */
@@ -31,10 +33,12 @@ export function cellChars(text: string): number {
   return Math.round(n * 100) / 100;
 }
 
-export class MatrixView {
+export class MatrixView implements Paintable {
   readonly el: HTMLElement;
   private readonly cells: HTMLTableCellElement[] = [];
   private readonly textNodes: Text[] = [];
+  private readonly nums: HTMLElement[] = [];
+  private readonly painter: PaintedBox;
   private readonly texts: string[] = [];
   private readonly digits: number;
   private readonly opts: MatrixViewOptions;
@@ -50,8 +54,10 @@ export class MatrixView {
       const tr = h('tr');
       for (let c = 0; c < opts.cols; c++) {
         const text = document.createTextNode('');
-        const td = h('td', { 'data-r': r, 'data-c': c }, h('span', { class: 'num' }, text));
+        const num = h('span', { class: 'num' }, text);
+        const td = h('td', { 'data-r': r, 'data-c': c }, num);
         this.textNodes.push(text);
+        this.nums.push(num);
         const ck = opts.colKeys?.[c];
         const rk = opts.rowKeys?.[r];
         if (ck) td.dataset.ck = ck;
@@ -74,6 +80,10 @@ export class MatrixView {
       if (opts.cellWidth) el.style.setProperty('--cell-w', `${opts.cellWidth}em`);
     };
     sizeCells(grid);
+    const mark = baselineMark();
+    this.nums[0]?.append(mark);
+    this.painter = new PaintedBox(grid, () => this.nums, mark);
+    registerPaintable(grid, this);
     const bracket = h('span', { class: 'bracket' }, grid);
     const stack = h('span', { class: 'matrix-stack' }, bracket);
     if (opts.colKeys?.some((k) => k)) {
@@ -100,16 +110,30 @@ export class MatrixView {
     }
   }
 
-  /** Writes the row-major values; only changed texts touch the DOM. */
+  /** Writes the row-major values; only changed texts touch the DOM (or, while painted, the canvas). */
   update(values: ArrayLike<number>): void {
     const n = this.cells.length;
+    const painting = this.painter.painting;
+    let changed: number[] | null = null;
     for (let i = 0; i < n; i++) {
       const s = fmt(values[i], this.digits);
       if (s !== this.texts[i]) {
         this.texts[i] = s;
-        this.textNodes[i].nodeValue = s;
+        if (painting) (changed ??= []).push(i);
+        else this.textNodes[i].nodeValue = s;
       }
     }
+    if (changed) this.painter.draw(this.texts, changed);
+  }
+
+  beginPaint(): boolean {
+    return this.painter.begin(this.texts);
+  }
+
+  endPaint(): void {
+    if (!this.painter.painting) return;
+    for (let i = 0; i < this.texts.length; i++) if (this.textNodes[i].nodeValue !== this.texts[i]) this.textNodes[i].nodeValue = this.texts[i];
+    this.painter.end();
   }
 
   /** Lights the cells of one column or row key (a hover elsewhere, e.g. on an arrow in the 3-D view). */

@@ -96,6 +96,12 @@ button[aria-pressed="true"], button[aria-checked="true"] { background: var(--acc
 .matrix td { padding: 0; border-radius: 2px; }
 .matrix .num { display: block; height: 1.3em; padding: 0 var(--cell-pad, 0.25em); text-align: end; white-space: nowrap; overflow: hidden; }
 .fixed { display: inline-block; height: 1.35em; line-height: 1.35; white-space: nowrap; contain: strict; overflow: hidden; vertical-align: bottom; }
+/* While the figure's numbers stream, a fixed box's texts are painted into a canvas over it (painted-text.ts); the DOM
+   text under it is kept for assistive technology, and not drawn. A strictly contained box is the canvas's containing block. */
+.paint-canvas { display: none; position: absolute; left: 0; top: 0; width: 100%; height: 100%; pointer-events: none; }
+.painted > .paint-canvas { display: block; }
+.painted .num, .fixed.painted { -webkit-text-fill-color: transparent; }
+.baseline { display: inline-block; width: 0; height: 0; vertical-align: baseline; } /* where the line's baseline is */
 .matrix td.lit, .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 40%, transparent); }
 .fig[data-theme="dark"] .matrix td.lit, .fig[data-theme="dark"] .matrix-heads .lit { background: color-mix(in srgb, var(--highlight) 20%, transparent); } /* AA for text on it */
 .matrix-heads { display: grid; grid-template-columns: repeat(var(--cols), var(--cell)); padding: 0 5px; font-size: 0.82em; }

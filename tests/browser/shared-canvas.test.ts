@@ -158,20 +158,24 @@ describe('a figure’s canvas', () => {
       const stage = await stageBox(page);
       const clip = { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 };
       const drawn = () => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.classList.contains('drawn'));
+      // Until three shots after the view took over, or 40 s: on a busy machine (two cores shared with the Node tests
+      // and the draw thread) a first picture can take seconds, longer than a fixed number of shots lasts.
       const shots: { shot: Buffer; drawn: boolean }[] = [];
-      for (let after = 0; after < 3 && shots.length < 60; ) {
+      const started = Date.now();
+      for (let after = 0; after < 3 && Date.now() - started < 40_000; ) {
         const d = await drawn();
         shots.push({ shot: await page.screenshot({ clip }), drawn: d });
         if (d) after++;
       }
+      const waited = `${shots.length} shots in ${((Date.now() - started) / 1000).toFixed(1)} s`;
       await page.evaluate(() => {
         const root = document.querySelector('tg-figure')!.shadowRoot!;
         for (const el of root.querySelectorAll<HTMLElement>('.still, canvas.view')) el.style.visibility = 'hidden';
       });
       await twoFrames(page);
       const empty = await page.screenshot({ clip });
-      expect(shots.filter((s) => s.drawn).length, 'the view took the still’s place').toBe(3);
-      for (const [i, s] of shots.entries()) expect(s.shot.equals(empty), `shot ${i} (${s.drawn ? 'view' : 'still'}): the stage is not empty`).toBe(false);
+      expect(shots.filter((s) => s.drawn).length, `the view took the still’s place (${waited})`).toBe(3);
+      for (const [i, s] of shots.entries()) expect(s.shot.equals(empty), `shot ${i} of ${waited} (${s.drawn ? 'view' : 'still'}): the stage is not empty`).toBe(false);
     } finally {
       await context.close();
     }
