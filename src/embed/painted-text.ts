@@ -4,14 +4,14 @@
 //
 // Why: on the chapter page any change of the DOM costs the browser a repaint, a layerization and a commit of the
 // whole document, whatever the change (its 34,000 elements around the figure). Measured on the chapter's
-// arbitrary-axis drag, 4 interleaved runs each (2026-12-22): 3.1–3.6 ms of main-thread time a move with the panel
-// written 5 times a second; 1.9–2.2 with no panel written at all; 2.1–2.7 with the matrices painted into a canvas
-// (and 2.6–3.6 when only the four small texts beside them were still written: they alone cost nearly all of it).
-// A canvas's new pixels are not a change of the document: the browser composites them without repainting it.
+// arbitrary-axis drag in interleaved runs (2026-12-22): 2.6–3.6 ms of main-thread time a move with the panel written
+// 5 times a second; 1.8–2.3 with no panel written at all; a median of 3.2 against 3.5 when only the four small texts
+// beside the matrices were still written (they alone cost nearly all of it). A canvas's new pixels are no change of
+// the document: the browser composites them without repainting it. With this module: 2.01 ms against 2.95.
 //
-// The DOM stays what assistive technology, find-in-page and copying read; during a stream it keeps the numbers the
-// stream began with (a drag is a gesture of seconds, and the live region says the state in words once it rests).
-// With forced colours (the reader's own palette) nothing is painted: the DOM is written as always.
+// The DOM stays what assistive technology, find-in-page and copying read; during a stream it keeps the numbers of the
+// stream's start or last rest (a drag is a gesture of seconds, and the live region says the state in words once it
+// rests). With forced colours (the reader's own palette) nothing is painted: the DOM is written as always.
 
 /** A box whose texts can be painted while its figure streams. */
 export interface Paintable {
@@ -63,9 +63,9 @@ interface Slot {
  * (each one line of text, as CSS lays it out: its font, alignment, padding and line height are read from it).
  *
  * The canvas has one pixel per device pixel, on the grid the browser snaps the box to, and the texts are drawn where
- * the browser draws them: at the font's size in device pixels, on the baseline of the DOM text measured at the start
- * (the browser lays text out in device pixels, its font's ascent rounded at that size). Measured in page tests at
- * device pixel ratios 1, 1.5, 2 and 3: the painted panel and the DOM panel are the same picture.
+ * the browser draws them: at the font's size in device pixels, on the baseline the browser reports for the first slot
+ * (tests/browser/painted-text.test.ts: at 1, 1.5 and 2 device pixels a px every glyph is where the DOM draws it; a
+ * canvas antialiases a glyph's edges a little differently).
  */
 export class PaintedBox {
   private canvas: HTMLCanvasElement | null = null;
