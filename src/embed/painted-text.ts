@@ -107,9 +107,8 @@ export class PaintedBox {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.textBaseline = 'alphabetic';
     ctx.clearRect(0, 0, cw, ch);
-    const first = els[0]!.getBoundingClientRect();
-    const baseline = this.mark.getBoundingClientRect().top - first.top; // CSS px below each slot's top
-    this.slots = els.map((el) => slotOf(el, grid, ctx, baseline));
+    const look = lookOf(els[0]!, this.mark, dpr);
+    this.slots = els.map((el) => slotOf(el.getBoundingClientRect(), look, grid));
     this.colorFrom = els[0]!;
     this.painting = true;
     this.draw(texts, texts.map((_, i) => i));
@@ -147,26 +146,42 @@ export class PaintedBox {
   }
 }
 
-/** Where CSS puts the line of text in `el` (its baseline `baseline` CSS px below its top), in the pixels of a canvas
- * whose top left corner is `grid`'s. */
-function slotOf(el: HTMLElement, grid: { dpr: number; x: number; y: number }, ctx: CanvasRenderingContext2D, baseline: number): Slot {
-  const { dpr } = grid;
-  const r = el.getBoundingClientRect();
+/** What the slots share, read once from the first: padding, alignment, font (at device size) and baseline. */
+interface Look {
+  padLeft: number;
+  padRight: number;
+  align: CanvasTextAlign;
+  font: string;
+  /** CSS px below a slot's top. */
+  baseline: number;
+}
+
+function lookOf(el: HTMLElement, mark: HTMLElement, dpr: number): Look {
   const cs = getComputedStyle(el);
   const px = (v: string) => parseFloat(v) || 0;
-  const X = (css: number) => css * dpr - grid.x, Y = (css: number) => css * dpr - grid.y;
-  const left = r.left + px(cs.borderLeftWidth) + px(cs.paddingLeft);
-  const right = r.right - px(cs.borderRightWidth) - px(cs.paddingRight);
   const rtl = cs.direction === 'rtl';
   const a = cs.textAlign;
-  const align: CanvasTextAlign = a === 'center' ? 'center'
-    : a === 'right' || (a === 'end' && !rtl) || (a === 'start' && rtl) ? 'right' : 'left';
+  return {
+    padLeft: px(cs.borderLeftWidth) + px(cs.paddingLeft),
+    padRight: px(cs.borderRightWidth) + px(cs.paddingRight),
+    align: a === 'center' ? 'center' : a === 'right' || (a === 'end' && !rtl) || (a === 'start' && rtl) ? 'right' : 'left',
+    font: `${cs.fontStyle} ${cs.fontWeight} ${px(cs.fontSize) * dpr}px ${cs.fontFamily}`,
+    baseline: mark.getBoundingClientRect().top - el.getBoundingClientRect().top,
+  };
+}
+
+/** Where CSS puts the line of text in a slot with box `r` and look `look`, in the pixels of a canvas whose top left
+ * corner is `grid`'s. */
+function slotOf(r: DOMRect, look: Look, grid: { dpr: number; x: number; y: number }): Slot {
+  const { dpr } = grid;
+  const X = (css: number) => css * dpr - grid.x, Y = (css: number) => css * dpr - grid.y;
+  const left = X(r.left + look.padLeft), right = X(r.right - look.padRight);
   return {
     x: X(r.left), y: Y(r.top), w: r.width * dpr, h: r.height * dpr,
-    tx: align === 'center' ? (X(left) + X(right)) / 2 : align === 'right' ? X(right) : X(left),
-    ty: Y(r.top + baseline),
-    align,
-    font: `${cs.fontStyle} ${cs.fontWeight} ${px(cs.fontSize) * dpr}px ${cs.fontFamily}`,
+    tx: look.align === 'center' ? (left + right) / 2 : look.align === 'right' ? right : left,
+    ty: Y(r.top + look.baseline),
+    align: look.align,
+    font: look.font,
   };
 }
 
