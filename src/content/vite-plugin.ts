@@ -1,5 +1,5 @@
-// Vite plugin: renders chapters/ into the chapter page (dev and build), ships KaTeX's CSS with woff2 fonts only,
-// preloads the first screen's two faces, and adds the tiny boot script (the part that must run before first paint,
+// Vite plugin: renders chapters/ into the chapter page (dev and build, sent as ASCII), ships KaTeX's CSS with woff2
+// fonts only, preloads the first screen's two faces, and adds the tiny boot script (the part that must run before first paint,
 // and the rest of the chapter's faces asked for right after it).
 //
 // Content errors fail `vite build` with file:line; in dev they are shown on the page. TG_CONTENT_ERRORS=warn turns
@@ -12,6 +12,7 @@ import { renderChapter, renderToc, type Chapter } from './render.ts';
 import { escapeHtml } from './math.ts';
 import { CHAPTER_FACES, faceDescriptors, FIRST_SCREEN_FACES } from './katex-faces.ts';
 import { placeYields, YIELD_SOURCE } from './parser-yields.ts';
+import { asciiHtml } from './ascii-html.ts';
 
 export interface ChapterPluginOptions {
   /** Folder of the chapter's *.md files. */
@@ -138,8 +139,9 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
               else config.logger.warn(`[tg-chapter] no ${face}.woff2 in the bundle to preload`);
             }
           }
-          // Right after the CSP meta, before any stylesheet: the theme must be set before first paint.
-          return out.replace(/(<meta http-equiv="Content-Security-Policy"[^>]*>)/, (m) => `${m}\n    ${head.join('\n    ')}`);
+          // Right after the CSP meta, before any stylesheet: the theme must be set before first paint. The page goes out
+          // as ASCII (ascii-html.ts: its 1.3 MB decode on the browser's fast path).
+          return asciiHtml(out.replace(/(<meta http-equiv="Content-Security-Policy"[^>]*>)/, (m) => `${m}\n    ${head.join('\n    ')}`));
         },
       },
     },

@@ -425,6 +425,23 @@ describe('budgets (the built files)', () => {
   const linked = (rel: string) => [...html.matchAll(new RegExp(`<link rel="${rel}"[^>]*href="\\./([^"]+)"`, 'g'))].map((m) => m[1]);
   const gz = (file: string) => gzipSync(readFileSync(resolve(DIST, file))).length;
 
+  it('the page is sent as ASCII (src/content/ascii-html.ts), and the browser reads θ, ⟨, − and ’ back', async () => {
+    expect(html).not.toMatch(/[^\x00-\x7F]/u);
+    expect(html).toContain('<meta charset="utf-8">');
+    const { page, context, errors } = await open(1024);
+    const read = await page.evaluate(() => ({
+      text: document.body.textContent!,
+      description: document.querySelector('meta[name="description"]')!.getAttribute('content')!,
+      math: [...document.querySelectorAll('.katex-mathml')].map((m) => m.textContent).join(''),
+    }));
+    for (const c of ['θ', '⟨', '−', '×', '\u200b']) expect(read.text, c).toContain(c);
+    expect(read.text).not.toMatch(/&#x|&amp;#/);
+    expect(read.description).toContain('Cayley’s formula');
+    expect(read.math, 'what screen readers read of the formulas').toContain('θ');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('HTML + CSS of the page ≤ 100 KB gzip', () => {
     const css = linked('stylesheet');
     expect(css.length).toBeGreaterThan(0);
