@@ -1,11 +1,12 @@
 // The chapter page is sent as ASCII: every other character outside raw text is written as a numeric character
 // reference (θ as &#x3B8;). The browser reads the same document.
 //
-// Why: Chromium decodes a page's bytes into the strings its parser reads, and a stretch of pure ASCII becomes 8-bit
-// strings on a fast path, but one other character turns its whole chunk into 16-bit text. The chapter is 1.3 MB of
-// HTML with 2,236 such characters (KaTeX's zero-width spaces, −, ∥, ×, θ…) spread all through it, so nearly every
-// chunk took the slow path: 48 ms of decoding a load here, against 17 as ASCII (medians of 4 interleaved traces at
-// 412 px, 2026-12-22), in the task that finishes loading the body. The page grows by 0.8 % (0.1 % gzip).
+// Why: Chromium decodes a page's bytes into the strings its parser reads, and (as we read its UTF-8 codec) a chunk
+// stays 8-bit text only while every character fits in one byte; a θ, a − or a zero-width space makes the chunk 16-bit
+// text, on a slower path. The chapter is 1.3 MB of HTML with 2,236 non-ASCII characters (KaTeX's zero-width spaces,
+// −, ∥, ×, θ…) spread all through it. Measured: 48 ms of decoding a load here, against 17 as ASCII (medians of 4
+// interleaved traces at 412 px, 2026-12-22), in the task that finishes loading the body. The page grows by 0.8 %
+// (0.1 % gzip).
 //
 // Raw text is left alone (in <script>, <style> and the like a reference is not decoded), and so are comments.
 
