@@ -162,14 +162,7 @@ export function liveText(cls = '', width?: string): { el: HTMLElement; set(text:
   const painter = mark ? new PaintedBox(el, () => [el], mark) : null;
   if (width) el.style.width = width;
   if (painter) {
-    registerPaintable(el, {
-      beginPaint: () => painter.begin([last]),
-      endPaint: () => {
-        if (!painter.painting) return;
-        write();
-        painter.end();
-      },
-    });
+    registerPaintable(el, { beginPaint: () => painter.begin([last]), endPaint: () => painter.end(write) });
   }
   return {
     el,

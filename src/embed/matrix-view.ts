@@ -131,9 +131,9 @@ export class MatrixView implements Paintable {
   }
 
   endPaint(): void {
-    if (!this.painter.painting) return;
-    for (let i = 0; i < this.texts.length; i++) if (this.textNodes[i].nodeValue !== this.texts[i]) this.textNodes[i].nodeValue = this.texts[i];
-    this.painter.end();
+    this.painter.end(() => {
+      for (let i = 0; i < this.texts.length; i++) if (this.textNodes[i].nodeValue !== this.texts[i]) this.textNodes[i].nodeValue = this.texts[i];
+    });
   }
 
   /** Lights the cells of one column or row key (a hover elsewhere, e.g. on an arrow in the 3-D view). */

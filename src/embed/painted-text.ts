@@ -138,9 +138,11 @@ export class PaintedBox {
     }
   }
 
-  /** Shows the DOM text again (the caller has written the last texts into it). */
-  end(): void {
+  /** Ends painting: `writeDom` puts the last texts into the DOM, which is then shown again, in the same task (so
+   * the picture never changes at the swap). Nothing happens when the box is not painting. */
+  end(writeDom: () => void): void {
     if (!this.painting) return;
+    writeDom();
     this.painting = false;
     this.box.classList.remove('painted');
   }
