@@ -10,13 +10,17 @@ function figureNamed(name: string | undefined): FigureElement | null {
   return name ? document.querySelector<FigureElement>(`tg-figure[name="${CSS.escape(name)}"]`) : null;
 }
 
-/** Calls setState now if the element has upgraded, or once `tg-figure` is defined (calls keep their order). */
-function setFigureState(el: FigureElement, partial: Record<string, unknown>): void {
-  const run = () => {
-    if (typeof el.setState === 'function') el.setState(partial);
-  };
+/** Runs `run` now if the element has upgraded, or once `tg-figure` is defined (calls keep their order). The chapter
+ *  page defines it a task after this script's first run (src/app/main.ts). */
+function onceUpgraded(el: FigureElement, run: () => void): void {
   if (typeof el.setState === 'function' || !('customElements' in window)) run();
   else customElements.whenDefined('tg-figure').then(run, () => {});
+}
+
+function setFigureState(el: FigureElement, partial: Record<string, unknown>): void {
+  onceUpgraded(el, () => {
+    if (typeof el.setState === 'function') el.setState(partial);
+  });
 }
 
 /** Scrolls the figure (with its caption) into view if less than half of it is on screen. */
@@ -44,7 +48,7 @@ function chooseStep(card: HTMLElement, k: number): void {
   const el = figureNamed(card.dataset.figure);
   if (!el) return;
   setFigureState(el, { step: k });
-  revealIfHidden(el);
+  onceUpgraded(el, () => revealIfHidden(el));
 }
 
 /** `figure=NAME&k=v…` → the figure's state, as strings (the element parses them exactly like attributes). */
@@ -54,11 +58,15 @@ function applyHash(hash: string, focus: boolean): boolean {
   if (!el) return false;
   params.delete('figure');
   setFigureState(el, Object.fromEntries(params));
-  el.scrollIntoView({ block: 'nearest', behavior: reducedMotion.matches ? 'auto' : 'smooth' });
-  if (focus) {
-    if (el.tabIndex < 0 && !el.hasAttribute('tabindex')) el.setAttribute('tabindex', '-1');
-    el.focus({ preventScroll: true });
-  }
+  // Scrolled to once upgraded: the element is taller then (its controls and numbers below the 3-D view), so a scroll
+  // begun before would stop short of it.
+  onceUpgraded(el, () => {
+    el.scrollIntoView({ block: 'nearest', behavior: reducedMotion.matches ? 'auto' : 'smooth' });
+    if (focus) {
+      if (el.tabIndex < 0 && !el.hasAttribute('tabindex')) el.setAttribute('tabindex', '-1');
+      el.focus({ preventScroll: true });
+    }
+  });
   return true;
 }
 

@@ -1,9 +1,11 @@
 // embed.html: one figure, full-bleed, from the hash (#figure=arbitrary-axis&axis=1,1,0&angle=30); talks to its parent
 // by postMessage: posts tg:resize (and Canvas's lti.frameResize) and tg:state, accepts tg:set-state, ignores the rest.
-import './define.ts';
+import { defineTgFigure } from './define.ts';
 import type { TgFigure } from './element.ts';
 import { FIGURE_NAMES } from './figure-names.ts';
 import { parseHash } from './hash.ts';
+
+defineTgFigure();
 
 const root = document.getElementById('figure-root') ?? document.body;
 let figure: TgFigure | null = null;

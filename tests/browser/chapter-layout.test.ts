@@ -489,3 +489,37 @@ describe('budgets (the built files)', () => {
     await context.close();
   });
 });
+
+describe('load order', () => {
+  it('the figures upgrade in a task after the page script’s first run (src/app/main.ts), all 13 of them, without an error', async () => {
+    // Dark: the theme the page script gives the figures before they upgrade must be the one they show.
+    const context = await browser().newContext({ viewport: { width: 412, height: 823 }, colorScheme: 'dark' });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
+    page.on('console', (m) => (m.type() === 'error' ? errors.push(m.text()) : undefined));
+    await page.addInitScript(() => {
+      const w = window as unknown as { __atDCL: { defined: boolean; themed: number } };
+      // Module scripts run before DOMContentLoaded, in the same task: the page script has run by now, and has
+      // already told the (not yet upgraded) figures the theme.
+      document.addEventListener('DOMContentLoaded', () => {
+        w.__atDCL = { defined: customElements.get('tg-figure') !== undefined, themed: document.querySelectorAll('tg-figure[theme]').length };
+      });
+    });
+    await gotoPage(page, url);
+    await page.waitForFunction(() => customElements.get('tg-figure') !== undefined);
+    await page.evaluate(() => new Promise((r) => queueMicrotask(() => r(null)))); // the figures' theme batch
+    const seen = await page.evaluate(() => ({
+      atDCL: (window as unknown as { __atDCL: unknown }).__atDCL,
+      figures: document.querySelectorAll('tg-figure').length,
+      upgraded: [...document.querySelectorAll('tg-figure')].filter((f) => f.shadowRoot !== null && 'setState' in f).length,
+      themed: [...document.querySelectorAll('tg-figure')].map((f) => f.shadowRoot?.querySelector('.fig')?.getAttribute('data-theme')),
+    }));
+    expect(seen.atDCL).toEqual({ defined: false, themed: 13 });
+    expect(seen.figures).toBe(13);
+    expect(seen.upgraded).toBe(13);
+    expect(seen.themed).toEqual(Array(13).fill('dark'));
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
