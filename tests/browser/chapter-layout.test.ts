@@ -523,3 +523,41 @@ describe('load order', () => {
     await context.close();
   });
 });
+
+describe('the formulas’ hidden MathML copies', () => {
+  it('are set in KaTeX’s faces as written: the accessibility tree reads their letters as written (no mathematical italic code points), and no other font draws them', async () => {
+    const { page, context, errors } = await open(1024);
+    const cdp = await context.newCDPSession(page);
+    const { nodes } = (await cdp.send('Accessibility.getFullAXTree')) as { nodes: Array<{ nodeId: string; ignored: boolean; role?: { value: string }; name?: { value: string }; childIds?: string[] }> };
+    const byId = new Map(nodes.map((n) => [n.nodeId, n]));
+    const texts: string[] = [];
+    const walk = (id: string) => {
+      const n = byId.get(id);
+      if (!n) return;
+      if (!n.ignored && n.role?.value === 'StaticText' && n.name?.value) texts.push(n.name.value);
+      for (const c of n.childIds ?? []) walk(c);
+    };
+    for (const n of nodes) if (!n.ignored && n.role?.value === 'MathMLMath') walk(n.nodeId);
+    const all = texts.join('');
+    expect(texts.length).toBeGreaterThan(3000);
+    expect(all).toContain('θ');
+    expect(all.match(/[\u{1D400}-\u{1D7FF}]/gu) ?? [], 'mathematical alphanumeric code points in what screen readers read').toEqual([]);
+    // Which fonts draw the first formulas' MathML copies (what the browser looked up for them).
+    await cdp.send('DOM.enable');
+    await cdp.send('CSS.enable');
+    const { root } = (await cdp.send('DOM.getDocument', { depth: 0 })) as { root: { nodeId: number } };
+    const { nodeIds } = (await cdp.send('DOM.querySelectorAll', { nodeId: root.nodeId, selector: '.katex-mathml mi, .katex-mathml mn, .katex-mathml mo' })) as { nodeIds: number[] };
+    const glyphs = new Map<string, number>();
+    for (const nodeId of nodeIds.slice(0, 300)) {
+      const { fonts } = (await cdp.send('CSS.getPlatformFontsForNode', { nodeId })) as { fonts: Array<{ familyName: string; glyphCount: number }> };
+      for (const f of fonts) glyphs.set(f.familyName, (glyphs.get(f.familyName) ?? 0) + f.glyphCount);
+    }
+    const total = [...glyphs.values()].reduce((a, b) => a + b, 0);
+    const katex = [...glyphs].filter(([f]) => f.startsWith('KaTeX_')).reduce((a, [, n]) => a + n, 0);
+    console.log(`[mathml] glyphs of the first 300 MathML tokens by font: ${JSON.stringify(Object.fromEntries(glyphs))}`);
+    expect(total).toBeGreaterThan(250);
+    expect(katex / total, 'share drawn in KaTeX’s faces').toBeGreaterThanOrEqual(0.99);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
