@@ -17,10 +17,9 @@ function onceUpgraded(el: FigureElement, run: () => void): void {
   else customElements.whenDefined('tg-figure').then(run, () => {});
 }
 
+/** setState if the element has it (a browser without custom elements never upgrades it). */
 function setFigureState(el: FigureElement, partial: Record<string, unknown>): void {
-  onceUpgraded(el, () => {
-    if (typeof el.setState === 'function') el.setState(partial);
-  });
+  if (typeof el.setState === 'function') el.setState(partial);
 }
 
 /** Scrolls the figure (with its caption) into view if less than half of it is on screen. */
@@ -47,8 +46,10 @@ function chooseStep(card: HTMLElement, k: number): void {
   markStep(card, k);
   const el = figureNamed(card.dataset.figure);
   if (!el) return;
-  setFigureState(el, { step: k });
-  onceUpgraded(el, () => revealIfHidden(el));
+  onceUpgraded(el, () => {
+    setFigureState(el, { step: k });
+    revealIfHidden(el);
+  });
 }
 
 /** `figure=NAME&k=v…` → the figure's state, as strings (the element parses them exactly like attributes). */
@@ -57,10 +58,11 @@ function applyHash(hash: string, focus: boolean): boolean {
   const el = figureNamed(params.get('figure') ?? undefined);
   if (!el) return false;
   params.delete('figure');
-  setFigureState(el, Object.fromEntries(params));
+  const state = Object.fromEntries(params);
   // Scrolled to once upgraded: the element is taller then (its controls and numbers below the 3-D view), so a scroll
   // begun before would stop short of it.
   onceUpgraded(el, () => {
+    setFigureState(el, state);
     el.scrollIntoView({ block: 'nearest', behavior: reducedMotion.matches ? 'auto' : 'smooth' });
     if (focus) {
       if (el.tabIndex < 0 && !el.hasAttribute('tabindex')) el.setAttribute('tabindex', '-1');
