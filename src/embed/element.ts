@@ -680,7 +680,7 @@ export class TgFigure extends HTMLElement {
     else if (key === 'ArrowRight') az += step;
     else if (key === 'ArrowUp') el = Math.min(Math.PI / 2, el + step);
     else if (key === 'ArrowDown') el = Math.max(-Math.PI / 2, el - step);
-    else if (spec.kind === 'free' && key === 'PageUp') newLen = zero ? Math.min(maxLen, 0.5) : Math.min(maxLen, len * 1.1);
+    else if (spec.kind === 'free' && key === 'PageUp') newLen = zero ? Math.min(maxLen, 0.5) : Math.max(len, Math.min(maxLen, len * 1.1)); // never down
     else if (spec.kind === 'free' && key === 'PageDown') newLen = len > 0.05 ? Math.max(0.05, len / 1.1) : len; // never to zero, never up
     else return;
     this.directionMemory.set(spec.id, { az, el });

@@ -24,6 +24,9 @@ export interface HandleSpec {
   readonly label: string;
   /** Scene units: the sphere's radius for `sphere` (default 1); a length cap for `free` (default 4). */
   readonly radius?: number;
+  /** `free` only: a longer vector (set by a slider, the URL or `setState`) has its knob at the tip shortened to
+   * `radius`, where the figure draws its arrow (it says so), so the handle never leaves the stage. */
+  readonly shortenBeyondRadius?: boolean;
   /** `sphere` only: directions a drag snaps to exactly when within 3° (e.g. ±y, to reach a special case). */
   readonly snapTo?: readonly (readonly [number, number, number])[];
 }

@@ -136,7 +136,11 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       const u = unitize(v);
       const r = h.spec.radius ?? 1;
       h.world.set(u[0] * r, u[1] * r, u[2] * r);
-    } else h.world.set(v[0], v[1], v[2]);
+    } else {
+      h.world.set(v[0], v[1], v[2]);
+      const cap = h.spec.radius ?? 4;
+      if (h.spec.shortenBeyondRadius && h.world.length() > cap) h.world.setLength(cap);
+    }
     h.knob.matrix.makeTranslation(h.world.x, h.world.y, h.world.z); // a position only, no figure matrix
     h.knob.matrixWorldNeedsUpdate = true;
   };

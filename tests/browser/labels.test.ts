@@ -29,6 +29,17 @@ const overlaps = (page: Page, sel: string) => page.evaluate((s) => {
   return { shown: boxes.length, out };
 }, sel);
 
+/** The page's figure's handles (where a reader grabs each: handlePosition) that lie outside its stage. Before
+ * shortenBeyondRadius, cayley's v of length 173 (its state's limit) had its knob 1,000–2,700 px above a 569 px stage. */
+const handlesOffStage = (page: Page) => page.evaluate(() => {
+  const f = document.querySelector('tg-figure') as HTMLElement & { handlePosition(id: string): { x: number; y: number } | null };
+  const root = f.shadowRoot!;
+  const st = root.querySelector('.stage')!.getBoundingClientRect();
+  const knobs = [...root.querySelectorAll<HTMLElement>('.handle')].map((hd) => ({ id: hd.dataset.handle!, p: f.handlePosition(hd.dataset.handle!)! }));
+  const off = knobs.filter(({ p }) => !(p.x >= st.left && p.x <= st.right && p.y >= st.top && p.y <= st.bottom));
+  return { handles: knobs.length, off: off.map(({ id, p }) => `handle ${id} at ${Math.round(p.x - st.left)}, ${Math.round(p.y - st.top)} in a ${Math.round(st.width)} × ${Math.round(st.height)} stage`) };
+});
+
 /** A unit axis at azimuth a and elevation e (radians) about y. */
 const axisAt = (a: number, e: number) => [Math.cos(e) * Math.cos(a), Math.sin(e), Math.cos(e) * Math.sin(a)];
 
@@ -63,13 +74,15 @@ describe('labels', () => {
     }
   });
 
-  it('no label is cut by the stage’s edge: one partly on the stage is wholly on it, in every figure at 760 and 360 px, at the ends of its ranges', async () => {
+  it('no label is cut by the stage’s edge (one partly on the stage is wholly on it) and no handle leaves the stage, in every figure at 760 and 360 px, at the ends of its ranges', async () => {
     const rand = seededRand(5);
     for (const width of [760, 360]) {
       const w = await openPage(browser(), 'about:blank', { viewport: { width, height: 1100 } });
       try {
         const cut: string[] = [];
+        const offStage: string[] = [];
         let seen = 0;
+        let handlesSeen = 0;
         for (const name of FIGURE_NAMES) {
           await openFigure(w.page, inject('siteUrl'), name);
           for (let k = -1; k < 7; k++) {
@@ -86,14 +99,60 @@ describe('labels', () => {
             });
             seen += r.seen;
             for (const c of r.cut) cut.push(`${name} at ${width} px, state ${k}: ${c}`);
+            // The handles: on the stage once the vector figures have eased their zoom to fit (320 ms).
+            let knobs = await handlesOffStage(w.page);
+            if (knobs.off.length) {
+              await w.page.waitForTimeout(400);
+              await twoFrames(w.page);
+              knobs = await handlesOffStage(w.page);
+            }
+            handlesSeen += knobs.handles;
+            for (const o of knobs.off) offStage.push(`${name} at ${width} px, state ${k}: ${o}`);
           }
         }
         expect(seen, 'labels were on the stages').toBeGreaterThan(300);
+        expect(handlesSeen, 'handles were checked').toBeGreaterThan(50);
         expect(cut).toEqual([]);
+        expect(offStage).toEqual([]);
         expect(w.problems).toEqual([]);
       } finally {
         await w.close();
       }
+    }
+  });
+
+  it('cayley: a v longer than a drag reaches is drawn shortened to that length, its label and the live region say so, and Page Up keeps its length', async () => {
+    const w = await openPage(browser(), `${inject('siteUrl')}embed.html#figure=cayley&v=0,20,0`, { viewport: { width: 360, height: 1000 } });
+    try {
+      const { page } = w;
+      await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
+      await twoFrames(page);
+      const look = () => page.evaluate(() => {
+        const f = document.querySelector('tg-figure') as Fig & { labelBoxes(): { text: string }[]; handlePosition(id: string): { x: number; y: number }; state: { v: number[] } };
+        const st = f.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
+        const p = f.handlePosition('v');
+        return { labels: f.labelBoxes().map((l) => l.text), knob: [p.x - st.left, p.y - st.top, st.width, st.height], len: Math.hypot(...f.state.v), live: f.shadowRoot!.querySelector('[aria-live]')!.textContent ?? '' };
+      });
+      const long = await look();
+      expect(long.labels).toContain('v (shortened)');
+      const [x, y, sw, sh] = long.knob as [number, number, number, number];
+      expect(x > 0 && x < sw && y > 0 && y < sh, `knob at ${Math.round(x)}, ${Math.round(y)} in ${Math.round(sw)} × ${Math.round(sh)}`).toBe(true);
+      // The knob sits at the tip shortened to the reach (1.8, straight up): above the origin, below the stage's top.
+      expect(y).toBeLessThan(sh / 2);
+      await page.waitForFunction(() => /drawn shortened to length 1\.80/.test(document.querySelector('tg-figure')!.shadowRoot!.querySelector('[aria-live]')!.textContent ?? ''), null, { timeout: 10_000 });
+      await page.evaluate(() => (document.querySelector('tg-figure')!.shadowRoot!.querySelector('[data-handle="v"]') as HTMLElement).focus());
+      await page.keyboard.press('PageUp'); // before: PageUp took ‖v‖ = 20 down to the reach
+      expect((await look()).len).toBeCloseTo(20, 12);
+      await page.keyboard.press('PageDown');
+      expect((await look()).len).toBeCloseTo(20 / 1.1, 12);
+      await page.evaluate(() => (document.querySelector('tg-figure') as Fig).setState({ v: [0, 1.5, 0] }));
+      await twoFrames(page);
+      const short = await look();
+      expect(short.labels).toContain('v');
+      expect(short.labels).not.toContain('v (shortened)');
+      expect(w.problems).toEqual([]);
+    } finally {
+      await w.close();
     }
   });
 

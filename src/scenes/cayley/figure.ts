@@ -69,6 +69,11 @@ const F_SIZE = 0.55;
 /** The F's top-left corner, whose path about v is drawn (on none of the axes the buttons and try-links use). */
 const F_CORNER = [F_AT[0], F_AT[1] + F_SIZE, F_AT[2], 1] as const;
 const LINE_HALF = 2.4;
+/** How far a drag of v's tip reaches, and the longest v drawn to scale: a longer one (the slider reaches 20, the
+ * state 100·√3) is drawn shortened to this length, and its label says so, so that its tip and handle stay on stage. */
+const REACH = 1.8;
+const V_RUNS = [{ text: 'v', bold: true }];
+const V_SHORTENED_RUNS = [{ text: 'v', bold: true }, { text: ' (shortened)' }];
 /** The length slider: position p in 0…1000 ↦ ‖v‖ = 20 (p/1000)² (fine steps near 0 and 1, reaches 20 = 174°). */
 const LEN_MAX = 20;
 const toLen = (p: number) => LEN_MAX * (p / 1000) ** 2;
@@ -95,7 +100,7 @@ const styled = (style: string, ...parts: (Node | string)[]) => {
 
 export default defineFigure<State, Derived>({
   schema,
-  handles: [{ id: 'v', field: 'v', kind: 'free', label: 'Tip of the vector v', radius: 2.6 }],
+  handles: [{ id: 'v', field: 'v', kind: 'free', label: 'Tip of the vector v', radius: REACH, shortenBeyondRadius: true }],
 
   derive(s) {
     const v = s.v;
@@ -163,7 +168,8 @@ export default defineFigure<State, Derived>({
       return 'v = (0, 0, 0): 𝕏_v = 0, so Q = (I + 0)(I − 0)⁻¹ = I, the identity; θ = 2 atan 0 = 0°. The round trip gives v = 0 back.';
     }
     const trip = d.back ? `The round trip (Q − I)(Q + I)⁻¹ gives back v = ${fmtVec(d.back)}.` : `The round trip fails: ${d.backFail}`;
-    return `v = ${fmtVec(d.v)}, ‖v‖ = ${fmt(d.n)}. Q turns the F by θ = 2 atan‖v‖ = ${fmtAngle(d.theta)} about the line through v, counter-clockwise seen from its tip; (6.50) arccos((1 − v·v)/(1 + v·v)) gives ${fmtAngle(d.thetaArccos)}. det(I − 𝕏_v) = 1 + v·v = ${fmt(d.detIminusX)}, so the inverse exists. ${trip}`;
+    const drawn = d.n > REACH ? ` On the stage v is drawn shortened to length ${fmt(REACH)}.` : '';
+    return `v = ${fmtVec(d.v)}, ‖v‖ = ${fmt(d.n)}.${drawn} Q turns the F by θ = 2 atan‖v‖ = ${fmtAngle(d.theta)} about the line through v, counter-clockwise seen from its tip; (6.50) arccos((1 − v·v)/(1 + v·v)) gives ${fmtAngle(d.thetaArccos)}. det(I − 𝕏_v) = 1 + v·v = ${fmt(d.detIminusX)}, so the inverse exists. ${trip}`;
   },
 
   panel(ctx) {
@@ -187,7 +193,7 @@ export default defineFigure<State, Derived>({
     demo(math(['v'], ' = 0 → I'), 'The zero vector: Q is the identity, θ = 0', 0);
     demo(math('‖', ['v'], '‖ = 1 → 90°'), 'A unit vector: θ = arccos 0 = 90°', 1);
     demo(math('‖', ['v'], '‖ = 3 → 143°'), 'θ = 2 atan 3 ≈ 143.13°', 3);
-    demo(math('‖', ['v'], '‖ = 20 → 174°'), 'A long v: θ = 2 atan 20 ≈ 174.28°, creeping toward 180° (the tip leaves the view)', 20);
+    demo(math('‖', ['v'], '‖ = 20 → 174°'), 'A long v: θ = 2 atan 20 ≈ 174.28°, creeping toward 180° (v is drawn shortened)', 20);
     // The slider moves in steps of its position; the readout shows the exact ‖v‖ of the state instead.
     const lenText = liveText('readout');
     len.el.querySelector('output')?.replaceWith(lenText.el);
@@ -279,7 +285,7 @@ export default defineFigure<State, Derived>({
     const { kit } = ctx;
     const scene = kit.scene();
     const camera = kit.camera();
-    camera.zoom = 0.8; // a wider view: v may be longer than 1 (the handle reaches ‖v‖ = 2.6)
+    camera.zoom = 0.8; // a wider view: v may be longer than 1 (drawn to scale up to ‖v‖ = REACH)
     scene.add(kit.axes(1.35), kit.unitSphere(1));
     const line = tube(kit, 2, 'v', 0.02, 0.22);
     const v = kit.arrow({ color: 'v', label: 'v', key: 'v', radius: 0.024 });
@@ -290,12 +296,17 @@ export default defineFigure<State, Derived>({
     scene.add(line.object, v.object, ghost, f, arc.object);
     const O: Vec3 = [0, 0, 0];
     const ends = new Float64Array(6);
+    const drawnV: [number, number, number] = [0, 0, 0];
 
     return {
       scene,
       camera,
       update(_s, d) {
-        v.set(O, d.v);
+        const shortened = d.n > REACH;
+        const k = shortened ? REACH / d.n : 1;
+        for (let i = 0; i < 3; i++) drawnV[i] = d.v[i]! * k;
+        v.set(O, drawnV);
+        v.label?.setRuns(shortened ? V_SHORTENED_RUNS : V_RUNS);
         kit.place(f, d.Q4);
         const on = d.n > 0;
         line.object.visible = on;
