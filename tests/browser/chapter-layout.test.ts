@@ -524,6 +524,35 @@ describe('load order', () => {
   });
 });
 
+describe('the first screen’s type', () => {
+  it('at 412 px its text (outside the formulas) is set in at most five system-font styles: each size, weight or style more is a font lookup the first layout waits for', async () => {
+    // On Linux each lookup is a synchronous call from the sandboxed renderer to the browser process (FontCache::
+    // GetFontPlatformData, GetWebFontRenderStyleForStrike): 1–9 ms each, on a browser that is busy loading the page.
+    // There were six (the skip link at weight 600, the brand at 15 px); with the skip link at the weight of <strong>
+    // and the brand at the text's size, the chapter's first layout asked for 6 strikes and 3 faces instead of 8 and 4.
+    const context = await browser().newContext({ viewport: { width: 412, height: 823 }, deviceScaleFactor: 1.75, isMobile: true, hasTouch: true });
+    const page = await context.newPage();
+    await gotoPage(page, url);
+    const styles = await page.evaluate(() => {
+      const seen = new Map<string, string>();
+      const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const el = n.parentElement;
+        // A closed <details> lays out nothing but its summary; the formulas are set in KaTeX's own web faces.
+        if (!n.textContent?.trim() || !el || el.closest('.katex, details:not([open]) > :not(summary)')) continue;
+        const r = el.getBoundingClientRect();
+        if (!r.width || r.top > innerHeight) continue;
+        const cs = getComputedStyle(el);
+        const key = `${cs.fontFamily.split(',')[0]} ${cs.fontSize} ${cs.fontWeight} ${cs.fontStyle}`;
+        if (!seen.has(key)) seen.set(key, `${el.tagName.toLowerCase()}${el.className ? `.${String(el.className).split(' ')[0]}` : ''}`);
+      }
+      return [...seen].map(([k, v]) => `${k} (${v})`);
+    });
+    expect(styles.length, styles.join('; ')).toBeLessThanOrEqual(5);
+    await context.close();
+  });
+});
+
 describe('the formulas’ hidden MathML copies', () => {
   it('are set in KaTeX’s faces as written: the accessibility tree reads their letters as written (no mathematical italic code points), and no other font draws them', async () => {
     const { page, context, errors } = await open(1024);
