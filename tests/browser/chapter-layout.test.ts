@@ -524,7 +524,7 @@ describe('load order', () => {
   });
 });
 
-describe('the first screen’s type', () => {
+describe('the first screen', () => {
   it('at 412 px its text (outside the formulas) is set in at most five system-font styles: each size, weight or style more is a font lookup the first layout waits for', async () => {
     // On Linux each lookup is a synchronous call from the sandboxed renderer to the browser process (FontCache::
     // GetFontPlatformData, GetWebFontRenderStyleForStrike): 1–9 ms each, on a browser that is busy loading the page.
@@ -549,6 +549,36 @@ describe('the first screen’s type', () => {
       return [...seen].map(([k, v]) => `${k} (${v})`);
     });
     expect(styles.length, styles.join('; ')).toBeLessThanOrEqual(5);
+    await context.close();
+  });
+
+  it('at 412 px draws no CSS image (each is decoded in the first layout; an SVG one is a document of its own), and its link marks are text that adds nothing to the links’ names', async () => {
+    // The heading and equation links' chain icon was an SVG mask: making its SVG document took 4–8 ms of the first
+    // layout here. The first layout at 412 px: a median of 46 against 59 ms without it (8 interleaved loads each).
+    const context = await browser().newContext({ viewport: { width: 412, height: 823 }, deviceScaleFactor: 1.75, isMobile: true, hasTouch: true });
+    const page = await context.newPage();
+    await gotoPage(page, url);
+    const seen = await page.evaluate(() => {
+      const images: string[] = [];
+      for (const el of document.querySelectorAll('body *')) {
+        if (el.closest('details:not([open]) > :not(summary)') || !el.getClientRects().length || el.getBoundingClientRect().top > innerHeight) continue;
+        for (const pseudo of [null, '::before', '::after']) {
+          const cs = getComputedStyle(el, pseudo);
+          for (const prop of ['background-image', 'mask-image', '-webkit-mask-image', 'list-style-image', 'border-image-source', 'content']) {
+            const value = cs.getPropertyValue(prop);
+            if (/url\(/.test(value)) images.push(`${el.tagName.toLowerCase()}.${String(el.className).split(' ')[0]}${pseudo ?? ''} ${prop}`);
+          }
+        }
+      }
+      const a = document.querySelector('.equation .anchor')!;
+      return { images, mark: getComputedStyle(a, '::before').content, label: a.getAttribute('aria-label') };
+    });
+    expect(seen.images).toEqual([]);
+    expect(seen.mark).toMatch(/^"#"/);
+    const cdp = await context.newCDPSession(page);
+    const { root } = await cdp.send('DOM.getDocument', { depth: 0 });
+    const { nodes } = await cdp.send('Accessibility.queryAXTree', { nodeId: root.nodeId, accessibleName: seen.label!, role: 'link' });
+    expect(nodes.length, `a link named “${seen.label}”`).toBeGreaterThan(0);
     await context.close();
   });
 });

@@ -128,7 +128,7 @@ describe('labels', () => {
       await page.waitForFunction(() => (document.querySelector('tg-figure') as Fig | null)?.status === 'live', null, { timeout: 30_000 });
       await twoFrames(page);
       const look = () => page.evaluate(() => {
-        const f = document.querySelector('tg-figure') as Fig & { labelBoxes(): { text: string }[]; handlePosition(id: string): { x: number; y: number }; state: { v: number[] } };
+        const f = document.querySelector('tg-figure') as unknown as Fig & { labelBoxes(): { text: string }[]; handlePosition(id: string): { x: number; y: number }; state: { v: number[] } };
         const st = f.shadowRoot!.querySelector('.stage')!.getBoundingClientRect();
         const p = f.handlePosition('v');
         return { labels: f.labelBoxes().map((l) => l.text), knob: [p.x - st.left, p.y - st.top, st.width, st.height], len: Math.hypot(...f.state.v), live: f.shadowRoot!.querySelector('[aria-live]')!.textContent ?? '' };
