@@ -491,7 +491,7 @@ export class TgFigure extends HTMLElement {
           setState: (p, source = 'control') => this.apply(p, source),
           highlight: (key) => this.highlight(key),
         });
-        if (def.handles?.length && !this.hintText) this.setHint(handleHint(def.handles));
+        if (!this.hintText) this.setHint(viewHint(def.handles ?? []));
         this.panel.update(this.current, this.derived);
         this.scheduleAnnounce('api');
         this.syncPlaying();
@@ -692,10 +692,15 @@ export class TgFigure extends HTMLElement {
   }
 }
 
-function handleHint(handles: readonly HandleSpec[]): string {
+/** What the strip under the view says until something else is to be said: how to move the handles, if any, and how
+ * to turn the view (a finger turns it once Turn view is pressed: until then it scrolls the page, src/scenes/runtime.ts). */
+function viewHint(handles: readonly HandleSpec[]): string {
+  const coarse = typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
+  if (!handles.length) return coarse ? 'Press Turn view, then drag the view to turn it.' : 'Drag the view to turn it.';
   const names = handles.map((s) => s.label.replace(/^Tip of (the )?(axis )?/i, '')).join(' or ');
   const length = handles.some((s) => s.kind === 'free') ? '; Page Up/Down: length' : '';
-  return `Drag the tip of ${names}, or Tab to it and use the arrow keys (Shift: fine steps${length}). Drag elsewhere to turn the view.`;
+  const turn = coarse ? 'Press Turn view, then drag elsewhere to turn the view.' : 'Drag elsewhere to turn the view.';
+  return `Drag the tip of ${names}, or Tab to it and use the arrow keys (Shift: fine steps${length}). ${turn}`;
 }
 
 function sameValue(a: unknown, b: unknown): boolean {

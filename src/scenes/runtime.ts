@@ -363,7 +363,9 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       requestRender(); // the ring
       return;
     }
-    if (target !== host.stage && !host.overlay.contains(target)) return; // a tool button
+    // A tool button (Turn view) is pressed, not dragged. Anything else on the stage turns the view: its picture, the
+    // overlay, or the still, which is on top until the first frame is drawn.
+    if (host.tools.contains(target)) return;
     if (e.pointerType === 'mouse' || orbitOn) {
       host.stage.setPointerCapture(e.pointerId);
       drag = { kind: 'orbit', id: e.pointerId, x: e.clientX, y: e.clientY };

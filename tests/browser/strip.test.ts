@@ -90,6 +90,43 @@ describe('the message strip', () => {
     }
   });
 
+  it('says how to use every figure’s view, with handles or without; on a touch screen, to press Turn view first (the button it names)', async () => {
+    // The three figures without handles (axis-rotations, handedness, noncommuting) had an empty strip.
+    for (const touch of [false, true]) {
+      const w = await openPage(browser(), 'about:blank', { viewport: { width: 760, height: 1000 }, hasTouch: touch, isMobile: touch });
+      try {
+        for (const name of FIGURE_NAMES) {
+          await openFigure(w.page, inject('siteUrl'), name);
+          const r = await w.page.evaluate(() => {
+            const root = document.querySelector('tg-figure')!.shadowRoot!;
+            return { text: root.querySelector('.strip .msg')!.textContent ?? '', handles: root.querySelectorAll('.handle').length, buttons: [...root.querySelectorAll('button')].map((b) => b.textContent) };
+          });
+          const turn = touch ? /Press Turn view, then drag (the view to turn it|elsewhere to turn the view)\.$/ : /^(Drag the view to turn it|.* Drag elsewhere to turn the view)\.$/;
+          expect(r.text, name).toMatch(turn);
+          expect(r.text.startsWith('Drag the tip of'), `${name}: names its handles`).toBe(r.handles > 0);
+          if (touch) expect(r.buttons, `${name}: has the button its hint names`).toContain('Turn view');
+          if (!touch && r.handles === 0) {
+            // And it does: a mouse drag across the view (from a point with no handle) turns it, its labels move.
+            const labels = () => w.page.evaluate(() => (document.querySelector('tg-figure') as unknown as { labelBoxes(): { text: string; left: number; top: number }[] }).labelBoxes().map((l) => `${l.text} ${Math.round(l.left)},${Math.round(l.top)}`));
+            await w.page.waitForFunction(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage.drawn') !== null);
+            await twoFrames(w.page);
+            const before = await labels();
+            const box = (await w.page.evaluate(() => { const r = document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage')!.getBoundingClientRect(); return { x: r.left + r.width * 0.2, y: r.top + r.height * 0.8 }; }));
+            await w.page.mouse.move(box.x, box.y);
+            await w.page.mouse.down();
+            for (let i = 1; i <= 8; i++) await w.page.mouse.move(box.x + i * 12, box.y - i * 4);
+            await w.page.mouse.up();
+            await twoFrames(w.page);
+            expect(await labels(), `${name}: turned by a drag`).not.toEqual(before);
+          }
+        }
+        expect(w.problems).toEqual([]);
+      } finally {
+        await w.close();
+      }
+    }
+  });
+
   it('at 760 px the hints fit in two lines: no button', async () => {
     const w = await openPage(browser(), 'about:blank', { viewport: { width: 760, height: 1000 } });
     try {
