@@ -1,5 +1,5 @@
 // Vite plugin: renders chapters/ into the chapter page (dev and build, sent as ASCII), ships KaTeX's CSS with woff2
-// fonts only, preloads the first screen's two faces, and adds the tiny boot script (the part that must run before first paint,
+// fonts only and (in a build) only the rules the chapter's markup can match, preloads the first screen's two faces, and adds the tiny boot script (the part that must run before first paint,
 // and the rest of the chapter's faces asked for right after it).
 //
 // Content errors fail `vite build` with file:line; in dev they are shown on the page. TG_CONTENT_ERRORS=warn turns
@@ -13,6 +13,7 @@ import { escapeHtml } from './math.ts';
 import { CHAPTER_FACES, faceDescriptors, FIRST_SCREEN_FACES } from './katex-faces.ts';
 import { placeYields, YIELD_SOURCE } from './parser-yields.ts';
 import { asciiHtml } from './ascii-html.ts';
+import { classesIn, pruneRules } from './css-prune.ts';
 
 export interface ChapterPluginOptions {
   /** Folder of the chapter's *.md files. */
@@ -48,6 +49,7 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
   let yieldFile = '';
   const chapter = () => (cached ??= renderChapter(dir));
   const lenient = process.env.TG_CONTENT_ERRORS === 'warn';
+  let building = false;
 
   return [
     {
@@ -57,9 +59,17 @@ export function chapterPlugin(options: ChapterPluginOptions): Plugin[] {
         // The CSP (font-src from default-src 'self') refuses data: fonts, so fonts are never inlined.
         build: { assetsInlineLimit: (file: string) => (/\.(woff2?|ttf|otf)$/.test(file) ? false : undefined) },
       }),
+      configResolved(resolved) {
+        building = resolved.command === 'build';
+      },
       transform(code, id) {
         if (!/[\\/]katex[\\/]dist[\\/]katex(\.min)?\.css($|\?)/.test(id)) return null;
-        return { code: woff2Only(code), map: null };
+        // In a build, without the rules for markup the chapter lacks (src/content/css-prune.ts); in dev the chapter
+        // changes under the server, so KaTeX's stylesheet is served whole.
+        const css = woff2Only(code);
+        if (!building) return { code: css, map: null };
+        const c = chapter();
+        return { code: pruneRules(css, classesIn(c.html + renderToc(c.toc))).css, map: null };
       },
     },
     {

@@ -583,6 +583,42 @@ describe('the first screen', () => {
   });
 });
 
+describe('KaTeX’s stylesheet without the rules for markup the chapter lacks (src/content/css-prune.ts)', () => {
+  it('changes nothing: with KaTeX’s whole stylesheet put in front of the page’s, every element has the same box and the formulas the same font, colour and borders', async () => {
+    // Put in front, the whole stylesheet's rules lose to the same rules kept later in the page's own: what it adds
+    // is only the rules left out, and those must match nothing.
+    const whole = readFileSync(resolve(import.meta.dirname, '../../node_modules/katex/dist/katex.min.css'), 'utf8').replace(/@font-face\{[^}]*\}/g, '');
+    const { page, context } = await open(1024);
+    const result = await page.evaluate(async (css) => {
+      await document.fonts.ready;
+      const all = [...document.body.querySelectorAll('*')];
+      const math = new Set(document.querySelectorAll('.katex *'));
+      const look = () => all.map((el) => {
+        const r = el.getBoundingClientRect();
+        const box = `${r.x.toFixed(2)},${r.y.toFixed(2)},${r.width.toFixed(2)},${r.height.toFixed(2)}`;
+        if (!math.has(el)) return box;
+        const cs = getComputedStyle(el);
+        return `${box} ${cs.font} ${cs.color} ${cs.borderTop} ${cs.borderBottom} ${cs.borderLeft} ${cs.borderRight} ${cs.display} ${cs.position}`;
+      });
+      const ours = look();
+      const rules = [...document.styleSheets].reduce((n, s) => n + s.cssRules.length, 0);
+      const front = document.createElement('style');
+      front.textContent = css;
+      document.head.prepend(front);
+      const theirs = look();
+      const added = front.sheet!.cssRules.length;
+      front.remove();
+      const changed = all.flatMap((el, i) => (ours[i] !== theirs[i] ? [`${el.tagName.toLowerCase()}.${String(el.className).split(' ')[0]}: ${ours[i]} → ${theirs[i]}`] : []));
+      return { elements: all.length, math: math.size, rules, added, changed: changed.slice(0, 5), changedCount: changed.length };
+    }, whole);
+    await context.close();
+    expect(result.elements).toBeGreaterThan(30_000);
+    expect(result.math).toBeGreaterThan(25_000);
+    expect(result.added, 'KaTeX’s whole stylesheet').toBeGreaterThan(200);
+    expect(result.changed, `${result.changedCount} elements changed`).toEqual([]);
+  });
+});
+
 describe('the formulas’ hidden MathML copies', () => {
   it('are set in KaTeX’s faces as written: the accessibility tree reads their letters as written (no mathematical italic code points), and no other font draws them', async () => {
     const { page, context, errors } = await open(1024);
