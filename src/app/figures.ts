@@ -1,7 +1,6 @@
 // Step cards and try-links drive the figures: setState on the <tg-figure>, queued until the element is defined.
 interface FigureElement extends HTMLElement {
   setState?: (partial: Record<string, unknown>) => unknown;
-  ensureBuilt?: () => void;
   readonly state?: Readonly<Record<string, unknown>>;
 }
 
@@ -16,15 +15,6 @@ function figureNamed(name: string | undefined): FigureElement | null {
 function onceUpgraded(el: FigureElement, run: () => void): void {
   if (typeof el.setState === 'function' || !('customElements' in window)) run();
   else customElements.whenDefined('tg-figure').then(run, () => {});
-}
-
-/** Builds every figure up to and including `el` now (they build one per task after the element is defined, and each
- *  grows as it does): a scroll to `el` then ends where `el` stays. */
-function buildThrough(el: FigureElement): void {
-  for (const f of document.querySelectorAll<FigureElement>('tg-figure')) {
-    f.ensureBuilt?.();
-    if (f === el) return;
-  }
 }
 
 /** setState if the element has it (a browser without custom elements never upgrades it). */
@@ -57,7 +47,6 @@ function chooseStep(card: HTMLElement, k: number): void {
   const el = figureNamed(card.dataset.figure);
   if (!el) return;
   onceUpgraded(el, () => {
-    buildThrough(el);
     setFigureState(el, { step: k });
     revealIfHidden(el);
   });
@@ -73,7 +62,6 @@ function applyHash(hash: string, focus: boolean): boolean {
   // Scrolled to once upgraded: the element is taller then (its controls and numbers below the 3-D view), so a scroll
   // begun before would stop short of it.
   onceUpgraded(el, () => {
-    buildThrough(el);
     setFigureState(el, state);
     el.scrollIntoView({ block: 'nearest', behavior: reducedMotion.matches ? 'auto' : 'smooth' });
     if (focus) {

@@ -7,7 +7,7 @@ import { initEquations } from './equations.ts';
 import { initFigureLinks } from './figures.ts';
 import { initShare } from './share.ts';
 // The <tg-figure> element comes with this entry, three-free; three.js and each figure's scene load later, when needed.
-import { defineTgFigure, staggerBuilds } from '../embed/define.ts';
+import { defineTgFigure } from '../embed/define.ts';
 
 initTheme();
 initToc();
@@ -17,7 +17,4 @@ initShare();
 // The figures upgrade in a task of their own, after this one: the 13 upgrades and the rest of this module's first
 // run were one task of 25–28 ms in a trace of Lighthouse's mobile run (~110 ms at its 4× CPU slowdown, ~60 ms of
 // blocking time). Nothing waits for it: step cards, try-links and the share button already wait for the element.
-// And each figure then makes its shadow DOM in a task of its own (staggerBuilds): the 13 together were one task of
-// 8–14 ms at 412 px here, 4× that in Lighthouse's mobile simulation.
-staggerBuilds();
 setTimeout(defineTgFigure, 0);

@@ -50,60 +50,21 @@ function scheduleTheme(el: TgFigure): void {
   themeQueue.add(el);
 }
 
-/** Whether figures make their shadow DOM one per task (staggerBuilds) rather than when they upgrade. */
-let staggered = false;
-/** Marks a figure waiting for its build: the chapter's CSS then lays it out as before it was defined. */
-export const WAIT_ATTR = 'data-tg-wait';
-const buildQueue: TgFigure[] = [];
-let buildTimer: ReturnType<typeof setTimeout> | 0 = 0;
-
-/**
- * From now on, a figure that upgrades makes its shadow DOM in a task of its own, in document order, one figure per
- * task (any use of its API makes it at once). On the chapter page the 13 figures upgrade together when the element
- * is defined: making all 13 shadow DOMs there was one task of 8–14 ms at 412 px here (4× that in Lighthouse's mobile
- * simulation); now that task takes 1.4–3.1 ms and each figure's build 0.3–7.4.
- */
-export function staggerBuilds(): void {
-  staggered = true;
-}
-
-function queueBuild(el: TgFigure): void {
-  if (!buildQueue.includes(el)) buildQueue.push(el);
-  el.setAttribute(WAIT_ATTR, '');
-  if (!buildTimer) buildTimer = setTimeout(buildNext, 0);
-}
-
-function unqueueBuild(el: TgFigure): void {
-  const i = buildQueue.indexOf(el);
-  if (i >= 0) buildQueue.splice(i, 1);
-}
-
-function buildNext(): void {
-  buildTimer = 0;
-  const el = buildQueue.shift();
-  if (buildQueue.length) buildTimer = setTimeout(buildNext, 0);
-  try {
-    el?.ensureBuilt();
-  } catch {
-    // One figure that cannot build leaves the others to build; it keeps showing its still.
-  }
-}
-
 export class TgFigure extends HTMLElement {
   static get observedAttributes(): string[] {
     return ['name', 'theme', ...ALL_FIELD_NAMES];
   }
 
-  private shadow!: ShadowRoot;
-  private wrap!: HTMLElement;
-  private stage!: HTMLElement;
-  private overlay!: HTMLElement;
-  private tools!: HTMLElement;
-  private strip!: MessageStrip;
-  private controlsEl!: HTMLElement;
-  private panelEl!: HTMLElement;
-  private below!: HTMLElement;
-  private live!: HTMLElement;
+  private readonly shadow: ShadowRoot;
+  private readonly wrap: HTMLElement;
+  private readonly stage: HTMLElement;
+  private readonly overlay: HTMLElement;
+  private readonly tools: HTMLElement;
+  private readonly strip = new MessageStrip();
+  private readonly controlsEl: HTMLElement;
+  private readonly panelEl: HTMLElement;
+  private readonly below: HTMLElement;
+  private readonly live: HTMLElement;
 
   private schema: Schema | null = null;
   private current: AnyState = Object.freeze({});
@@ -142,30 +103,9 @@ export class TgFigure extends HTMLElement {
   private directionMemory = new Map<string, { az: number; el: number }>();
   private themeObserver: MutationObserver | null = null;
 
-  /** Its shadow DOM is made (build). Until then it shows its light DOM, the still, as before it was defined. */
-  private isBuilt = false;
-
   constructor() {
     super();
     this.readyPromise = new Promise((r) => (this.readyResolve = r));
-    if (!staggered) this.build();
-  }
-
-  /**
-   * Makes the figure's shadow DOM now if it is not made yet (the chapter page has its figures make theirs one per
-   * task, see staggerBuilds). Reading `state`, and `setState`, call it first.
-   */
-  ensureBuilt(): void {
-    if (this.isBuilt) return;
-    unqueueBuild(this);
-    this.build();
-    if (this.connected) this.whenConnected();
-  }
-
-  private build(): void {
-    this.isBuilt = true;
-    if (this.hasAttribute(WAIT_ATTR)) this.removeAttribute(WAIT_ATTR);
-    this.strip = new MessageStrip();
     this.shadow = this.attachShadow({ mode: 'open' });
     this.overlay = h('div', { class: 'overlay', part: 'overlay' });
     this.tools = h('div', { class: 'tools' });
@@ -186,7 +126,6 @@ export class TgFigure extends HTMLElement {
 
   /** The current state, frozen (angles in radians, vectors as [x, y, z]). */
   get state(): AnyState {
-    this.ensureBuilt();
     return this.current;
   }
 
@@ -205,15 +144,12 @@ export class TgFigure extends HTMLElement {
 
   /** True when the figure has an interactive module (false: it shows its still picture only, and says so). */
   get built(): boolean {
-    const schema = this.schemaInfo;
-    return !!schema && `../scenes/${schema.name}/figure.ts` in FIGURE_MODULES;
+    return !!this.schema && `../scenes/${this.schema.name}/figure.ts` in FIGURE_MODULES;
   }
 
   /** The figure's schema (field kinds, defaults, layout), or null for an unknown name. */
   get schemaInfo(): Schema | null {
-    if (this.schema) return this.schema;
-    const name = this.getAttribute('name'); // not built yet (or not connected): the schema its name gives it
-    return isFigureName(name) ? SCHEMAS[name] : null;
+    return this.schema;
   }
 
   /**
@@ -223,7 +159,6 @@ export class TgFigure extends HTMLElement {
    */
   setState(partial: unknown): boolean {
     try {
-      this.ensureBuilt();
       return this.apply(partial, 'api');
     } catch (error) {
       this.showAlert(`Could not apply that state (${String((error as Error)?.message ?? error).slice(0, 120)}).`);
@@ -246,14 +181,6 @@ export class TgFigure extends HTMLElement {
 
   connectedCallback(): void {
     this.connected = true;
-    if (!this.isBuilt) {
-      queueBuild(this);
-      return;
-    }
-    this.whenConnected();
-  }
-
-  private whenConnected(): void {
     if (!this.schema) this.init();
     scheduleTheme(this);
     darkQuery?.addEventListener('change', this.onThemeChange);
@@ -264,10 +191,6 @@ export class TgFigure extends HTMLElement {
 
   disconnectedCallback(): void {
     this.connected = false;
-    if (!this.isBuilt) {
-      unqueueBuild(this);
-      return;
-    }
     unobserveProximity(this);
     darkQuery?.removeEventListener('change', this.onThemeChange);
     this.themeObserver?.disconnect();
@@ -280,7 +203,6 @@ export class TgFigure extends HTMLElement {
   }
 
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
-    if (!this.isBuilt) return; // building reads every attribute (init)
     if (name === 'name') {
       if (this.schema && value !== this.schema.name) this.showAlert('A figure cannot change its name once shown; ignoring the new name.');
       return;
