@@ -1,6 +1,7 @@
 // Vite plugin: renders chapters/ into the chapter page (dev and build, sent as ASCII), ships KaTeX's CSS with woff2
-// fonts only and (in a build) only the rules the chapter's markup can match, preloads the first screen's two faces, and adds the tiny boot script (the part that must run before first paint,
-// and the rest of the chapter's faces asked for right after it).
+// fonts only and (in a build) only the rules the chapter's markup can match, preloads the first screen's two faces,
+// and adds the tiny boot script (the part that must run before first paint, and the rest of the chapter's faces
+// asked for right after it).
 //
 // Content errors fail `vite build` with file:line; in dev they are shown on the page. TG_CONTENT_ERRORS=warn turns
 // them into warnings for a build of a chapter that is still being written.

@@ -1,6 +1,6 @@
 // <tg-figure name="…">: one figure's element — state, validation, layout, stills, keyboard, live region. No three here:
 // three.js and the figure's own module are separate chunks, loaded when the figure nears the viewport.
-import type { FigureDefinition, FigurePanel, HandleSpec, Source } from '../scenes/contract.ts';
+import { coarsePointer, freeReach, type FigureDefinition, type FigurePanel, type HandleSpec, type Source } from '../scenes/contract.ts';
 import type { MountedScene, SceneHost } from '../scenes/runtime.ts';
 import { ALL_FIELD_NAMES, SCHEMAS } from '../scenes/schemas.ts';
 import { isFigureName } from './figure-names.ts';
@@ -674,7 +674,7 @@ export class TgFigure extends HTMLElement {
     let el = zero ? (this.directionMemory.get(spec.id)?.el ?? 0) : Math.asin(Math.max(-1, Math.min(1, y)));
     let az = !zero && Math.hypot(x, z) > 1e-9 ? Math.atan2(x, z) : (this.directionMemory.get(spec.id)?.az ?? 0);
     const step = (fine ? 1 : 5) * DEG;
-    const maxLen = spec.radius ?? 4;
+    const maxLen = freeReach(spec);
     let newLen = spec.kind === 'sphere' ? 1 : len; // a sphere handle keeps a unit vector in the state
     if (key === 'ArrowLeft') az -= step;
     else if (key === 'ArrowRight') az += step;
@@ -695,7 +695,7 @@ export class TgFigure extends HTMLElement {
 /** What the strip under the view says until something else is to be said: how to move the handles, if any, and how
  * to turn the view (a finger turns it once Turn view is pressed: until then it scrolls the page, src/scenes/runtime.ts). */
 function viewHint(handles: readonly HandleSpec[]): string {
-  const coarse = typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
+  const coarse = coarsePointer();
   if (!handles.length) return coarse ? 'Press Turn view, then drag the view to turn it.' : 'Drag the view to turn it.';
   const names = handles.map((s) => s.label.replace(/^Tip of (the )?(axis )?/i, '')).join(' or ');
   const length = handles.some((s) => s.kind === 'free') ? '; Page Up/Down: length' : '';

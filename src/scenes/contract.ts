@@ -91,6 +91,17 @@ export interface FigureScene<S extends AnyState, D> {
 }
 
 /** A figure module's default export. */
+/** How far a handle's vector may be dragged or lengthened: its `radius`, for `free` 4 when it has none. */
+export function freeReach(spec: HandleSpec): number {
+  return spec.radius ?? 4;
+}
+
+/** Whether a finger may be the pointer (the runtime then shows Turn view: until it is pressed, one finger scrolls the
+ *  page, and the element's hint says to press it). */
+export function coarsePointer(): boolean {
+  return typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
+}
+
 export function defineFigure<S extends AnyState, D>(def: FigureDefinition<S, D>): FigureDefinition<S, D> {
   return def;
 }

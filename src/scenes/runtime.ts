@@ -2,7 +2,7 @@
 // camera and its orbit, the labels' layout, the overlay (handle hit regions), dragging handles with pointer capture,
 // and hover picking of arrows.
 import { Mesh, PerspectiveCamera, Raycaster, Vector2, Vector3 } from 'three';
-import type { FigureDefinition, FigureScene, HandleSpec, SceneContext, Source } from './contract.ts';
+import { coarsePointer, freeReach, type FigureDefinition, type FigureScene, type HandleSpec, type SceneContext, type Source } from './contract.ts';
 import type { AnyState, Vec3Value } from '../embed/schema.ts';
 import { PALETTES, type ThemeName } from '../embed/palette.ts';
 import { HANDLE_PX, RING_INSET_PX } from '../embed/styles.ts';
@@ -138,7 +138,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       h.world.set(u[0] * r, u[1] * r, u[2] * r);
     } else {
       h.world.set(v[0], v[1], v[2]);
-      const cap = h.spec.radius ?? 4;
+      const cap = freeReach(h.spec);
       if (h.spec.shortenBeyondRadius && h.world.length() > cap) h.world.setLength(cap);
     }
     h.knob.matrix.makeTranslation(h.world.x, h.world.y, h.world.z); // a position only, no figure matrix
@@ -257,7 +257,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   let drag: { kind: 'handle'; h: HandleRuntime; id: number; rect: DOMRect } | { kind: 'orbit'; id: number; x: number; y: number } | null = null;
   let hoverKey: string | null = null;
   const dragged = () => (drag?.kind === 'handle' ? drag.h : null);
-  const coarse = typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
+  const coarse = coarsePointer();
   let orbitOn = false;
   let orbitButton: HTMLButtonElement | null = null;
   if (coarse) {
@@ -311,7 +311,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
     if (Math.abs(denom) < 1e-6) return null;
     const t = _v2.dot(_v3.copy(h.world).sub(_raycaster.ray.origin)) / denom;
     out.copy(_raycaster.ray.direction).multiplyScalar(t).add(_raycaster.ray.origin);
-    const cap = h.spec.radius ?? 4;
+    const cap = freeReach(h.spec);
     if (out.length() > cap) out.setLength(cap);
     return out;
   };
