@@ -30,6 +30,10 @@ const PANEL_MS = 200;
 const STREAM_REST_MS = 500;
 /** … or, for Play, which never rests, this often: what assistive technology reads is never older. */
 const STREAM_SYNC_MS = 1000;
+/** How long after the draw thread says a view has its first picture the still under it is hidden (for assistive
+ *  technology as well) and a theme change's old view taken away: the picture itself reaches the screen by another
+ *  path, a few frames later under load. The picture is opaque, so until then it simply covers them. */
+const COVER_MS = 600;
 
 const themeQueue = new Set<TgFigure>();
 
@@ -81,6 +85,9 @@ export class TgFigure extends HTMLElement {
   private mounted: MountedScene | null = null;
   /** True while a theme change rebuilds the scene (its still is not fetched for that moment). */
   private remounting = false;
+  /** The view a theme change took down, still showing its last picture under the new one until that has drawn. */
+  private releaseStale: (() => void) | null = null;
+  private coverTimer = 0;
   private loading: Promise<void> | null = null;
   private near = false;
   private visible = false;
@@ -533,7 +540,7 @@ export class TgFigure extends HTMLElement {
         this.setNotice('');
         void this.mountScene();
       },
-      drawn: () => this.stage.classList.add('drawn'),
+      drawn: () => this.onViewDrawn(),
       failed: (reason) => {
         this.unmountScene();
         this.setStatus('still');
@@ -542,6 +549,7 @@ export class TgFigure extends HTMLElement {
     };
     const result = runtime.mountScene(def, host);
     if ('error' in result) {
+      this.dropStale();
       this.setStatus('still');
       this.setNotice(`No 3-D view: ${result.error} The picture and the numbers below still show the state.`);
       return;
@@ -554,13 +562,42 @@ export class TgFigure extends HTMLElement {
   }
 
   private unmountScene(): void {
+    if (!this.remounting) {
+      this.dropStale();
+      clearTimeout(this.coverTimer);
+      this.coverTimer = 0;
+    }
     if (!this.mounted) return;
-    this.mounted.dispose();
+    if (this.remounting) {
+      // A rebuild in another theme keeps showing the old view's last picture (its still is not fetched) until the
+      // new view has drawn; anything else shows the still until the next view's first picture.
+      this.dropStale();
+      this.releaseStale = this.mounted.dispose(true);
+    } else {
+      this.mounted.dispose();
+      this.stage.classList.remove('drawn', 'covered');
+    }
     this.mounted = null;
-    // A rebuild in another theme keeps showing the view (its still is not fetched); anything else shows the still
-    // until the next view's first picture.
-    if (!this.remounting) this.stage.classList.remove('drawn');
     if (this.statusValue === 'live') this.setStatus(this.def ? 'still' : 'waiting');
+  }
+
+  /** The draw thread has put the view's first picture on its canvas. That message and the picture take different
+   *  paths to the screen, in either order, so the view's picture is opaque and goes over the still (and over the
+   *  view a theme change took down); those go only COVER_MS later, when the picture has surely reached the screen. */
+  private onViewDrawn(): void {
+    this.stage.classList.add('drawn');
+    clearTimeout(this.coverTimer);
+    this.coverTimer = window.setTimeout(() => {
+      this.coverTimer = 0;
+      if (!this.mounted) return;
+      this.stage.classList.add('covered');
+      this.dropStale();
+    }, COVER_MS);
+  }
+
+  private dropStale(): void {
+    this.releaseStale?.();
+    this.releaseStale = null;
   }
 
   private highlight(key: string | null): void {

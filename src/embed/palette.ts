@@ -41,3 +41,9 @@ export const PALETTES: Readonly<Record<ThemeName, Palette>> = {
     a: '#f48fb1', b: '#9fa8da', c: '#bcaaa4', highlight: '#ffe066',
   },
 };
+
+/** A palette colour (`#rrggbb`) as its three bytes. */
+export function rgbBytes(hex: string): [number, number, number] {
+  const n = parseInt(hex.slice(1), 16);
+  return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
+}

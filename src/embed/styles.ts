@@ -23,14 +23,17 @@ export const STYLES = `
 .fig[data-theme="dark"] { ${vars(PALETTES.dark)} color-scheme: dark; }
 .stage { position: relative; width: 100%; aspect-ratio: var(--aspect, 4 / 3); background: var(--stage);
   touch-action: pan-x pan-y pinch-zoom; user-select: none; -webkit-user-select: none; cursor: default; outline: none; }
-.stage:focus-visible { box-shadow: inset 0 0 0 3px var(--accent); }
+/* The focus ring is drawn over the still and the view (both opaque pictures covering the stage). */
+.stage:focus-visible::after { content: ""; position: absolute; inset: 0; border: 3px solid var(--accent); pointer-events: none; z-index: 4; }
 .stage.orbit-on { touch-action: none; cursor: move; }
 .still { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; }
 .still ::slotted(*) { display: none; }
 .still ::slotted(img), .still .own-still { display: block; width: 100%; height: 100%; object-fit: contain; }
-.stage.live.drawn .still { visibility: hidden; }
+/* The view goes over the still: empty (transparent) until its first picture, which is opaque; the still is hidden only
+   a while after that picture was drawn (element.ts, COVER_MS), so the stage is never left empty between them. */
+.stage.live.covered .still { visibility: hidden; }
 .view { position: absolute; inset: 0; width: 100%; height: 100%; display: block; pointer-events: none; }
-.stage:not(.live) .view, .stage:not(.drawn) .view { visibility: hidden; }
+.stage:not(.live) .view { visibility: hidden; }
 .overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; overflow: hidden; }
 .handle { position: absolute; left: 0; top: 0; width: ${HANDLE_PX}px; height: ${HANDLE_PX}px; margin: ${-HANDLE_PX / 2}px 0 0 ${-HANDLE_PX / 2}px; border-radius: 50%;
   pointer-events: auto; touch-action: none; cursor: grab; outline: none; will-change: transform; }

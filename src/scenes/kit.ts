@@ -24,7 +24,7 @@ import {
   type Object3D,
 } from 'three';
 import { frameMatrix, length, multiply, orthonormalFrame, scale, translation, unitize, type Mat4, type Vec3 } from '../math/index.ts';
-import type { Palette } from '../embed/palette.ts';
+import { rgbBytes, type Palette } from '../embed/palette.ts';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { applyMatrix, toVector3 } from './adapter.ts';
 import { measureLabel } from './draw/label-paint.ts';
@@ -262,8 +262,8 @@ function sameRuns(a: readonly LabelRun[], b: readonly LabelRun[]): boolean {
 
 /** `#rrggbb` with an alpha, as CSS rgba() (CSS's color-mix(in srgb, c 78%, transparent)). */
 function withAlpha(hex: string, alpha: number): string {
-  const n = parseInt(hex.slice(1), 16);
-  return `rgba(${(n >> 16) & 255}, ${(n >> 8) & 255}, ${n & 255}, ${alpha})`;
+  const [r, g, b] = rgbBytes(hex);
+  return `rgba(${r}, ${g}, ${b}, ${alpha})`;
 }
 
 let measurer: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null = null;

@@ -21,6 +21,8 @@ export interface RenderView {
   /** The element whose box the view fills, and the canvas in it that shows the view (given to the draw thread). */
   readonly stage: HTMLElement;
   readonly canvas: HTMLCanvasElement;
+  /** The stage's colour, sRGB 0–1: the view's picture is opaque, this colour where the scene draws nothing. */
+  readonly background: [number, number, number];
   readonly scene: Scene;
   readonly camera: Camera;
   /** Called each frame the view is drawn, with its CSS size, before flattening (update the camera, the overlay). */
@@ -137,14 +139,22 @@ class SharedRenderer {
     this.visibility.observe(view.stage);
   }
 
-  remove(view: RenderView): void {
+  /** Forgets `view`. With `keepPicture` its canvas keeps its last picture (it is drawn no more) until the function
+   *  returned is called; otherwise that function does nothing. */
+  remove(view: RenderView, keepPicture = false): () => void {
     const st = this.views.get(view);
-    if (!st) return;
+    if (!st) return () => {};
     this.views.delete(view);
     st.observer.disconnect();
     this.visibility.unobserve(view.stage);
-    this.post({ type: 'drop-view', id: st.id });
+    this.post({ type: 'drop-view', id: st.id, keepPicture });
     this.schedule(); // the next frame tells the draw thread which of its geometries went with the view
+    if (!keepPicture) return () => {};
+    let kept = true;
+    return () => {
+      if (kept) this.post({ type: 'drop-view', id: st.id });
+      kept = false;
+    };
   }
 
   /** Calls `cb` once, when a lost context comes back. */
@@ -184,7 +194,7 @@ class SharedRenderer {
       const labels: LabelPlacement[] = [], rings: RingDraw[] = [];
       view.overlay(labels, rings);
       const data = packFrame(flat);
-      frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, data, labels: this.labelStyles.place(labels), rings });
+      frames.push({ id: st.id, width: st.width, height: st.height, pixelRatio: pr, background: view.background, data, labels: this.labelStyles.place(labels), rings });
       transfer.push(data.buffer);
     }
     const { geometries, drop } = this.flattener.take();

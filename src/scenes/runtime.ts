@@ -4,7 +4,7 @@
 import { Mesh, PerspectiveCamera, Raycaster, Vector2, Vector3 } from 'three';
 import { coarsePointer, freeReach, type FigureDefinition, type FigureScene, type HandleSpec, type SceneContext, type Source } from './contract.ts';
 import type { AnyState, Vec3Value } from '../embed/schema.ts';
-import { PALETTES, type ThemeName } from '../embed/palette.ts';
+import { PALETTES, rgbBytes, type ThemeName } from '../embed/palette.ts';
 import { HANDLE_PX, RING_INSET_PX } from '../embed/styles.ts';
 import { unitize } from '../math/index.ts';
 import { Kit } from './kit.ts';
@@ -36,7 +36,10 @@ export interface MountedScene {
   handlePosition(id: string): { x: number; y: number } | null;
   /** The labels drawn in the last frame, boxes in client coordinates (CSS px). */
   labelBoxes(): DrawnLabel[];
-  dispose(): void;
+  /** Takes the scene down. With `keepPicture` its canvas stays, showing its last picture, until the function returned
+   *  is called (a figure rebuilt in another theme: the new view's canvas goes over it, and is empty until its first
+   *  picture); otherwise it goes at once and the function does nothing. */
+  dispose(keepPicture?: boolean): () => void;
 }
 
 export interface DrawnLabel { text: string; left: number; top: number; width: number; height: number; lit: boolean }
@@ -226,6 +229,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
   view = {
     stage: host.stage,
     canvas,
+    background: rgbBytes(palette.stage).map((c) => c / 255) as [number, number, number],
     scene: fs.scene,
     camera,
     beforeRender(w, h) {
@@ -449,9 +453,13 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       project(h.world, _v1, rect.width, rect.height);
       return { x: rect.left + _v1.x, y: rect.top + _v1.y };
     },
-    dispose() {
-      shared.remove(theView);
-      canvas.remove();
+    dispose(keepPicture = false) {
+      const dropView = shared.remove(theView, keepPicture);
+      const release = () => {
+        dropView(); // does nothing the second time
+        canvas.remove();
+      };
+      if (!keepPicture) release();
       stage.removeEventListener('pointerdown', onPointerDown);
       stage.removeEventListener('pointermove', onPointerMove);
       stage.removeEventListener('pointerup', endDrag);
@@ -463,6 +471,7 @@ export function mountScene(def: FigureDefinition, host: SceneHost): MountedScene
       stage.classList.remove('orbit-on');
       fs.dispose?.();
       kit.dispose();
+      return release;
     },
   };
 }

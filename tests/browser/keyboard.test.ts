@@ -107,12 +107,13 @@ describe('keyboard only: the arbitrary-axis figure on the chapter page', () => {
     expect(h.text).toMatch(/axis/i);
     // The 3-D view, no longer focused, no longer shows its indicator: it was the focus that did.
     const viewNow = await page.evaluate((sel) => {
-      const cs = getComputedStyle(document.querySelector(sel)!.shadowRoot!.querySelector('.stage')!);
-      return { outline: cs.outlineStyle === 'none' ? '' : cs.outlineStyle, boxShadow: cs.boxShadow === 'none' ? '' : cs.boxShadow };
+      const stage = document.querySelector(sel)!.shadowRoot!.querySelector('.stage')!;
+      const cs = getComputedStyle(stage), after = getComputedStyle(stage, '::after');
+      return { outline: cs.outlineStyle === 'none' ? '' : cs.outlineStyle, boxShadow: cs.boxShadow === 'none' ? '' : cs.boxShadow, ring: after.content === 'none' ? '' : after.borderTopStyle };
     }, FIG);
     const was = stops[0]!.indicator;
-    if (was.boxShadow) expect(viewNow.boxShadow).not.toBe(was.boxShadow);
-    else expect(viewNow.outline).toBe('');
+    expect(was.ring || was.boxShadow || was.outline, 'the 3-D view showed an indicator').not.toBe('');
+    expect(viewNow, 'and shows none now').toEqual({ outline: '', boxShadow: '', ring: '' });
     stops.push(h);
   });
 

@@ -50,7 +50,10 @@ describe('a figure’s canvas', () => {
       const b = await read(page);
       const shot = (r: number[]) => page.screenshot({ clip: { x: r[0]!, y: r[1]!, width: r[2]! - r[0]!, height: r[3]! - r[1]! } });
       const stageOn = await shot(b.stage), belowOn = await shot(b.below);
-      const hide = (v: string) => page.evaluate(([s, x]) => (document.querySelector(s!)!.shadowRoot!.querySelector<HTMLCanvasElement>('canvas.view')!.style.visibility = x!), [FIG, v]);
+      // (the still too: it is under the view, covered by its opaque picture, and would show in its place)
+      const hide = (v: string) => page.evaluate(([s, x]) => {
+        for (const el of document.querySelector(s!)!.shadowRoot!.querySelectorAll<HTMLElement>('canvas.view, .still')) el.style.visibility = x!;
+      }, [FIG, v]);
       await hide('hidden');
       await twoFrames(page);
       const stageOff = await shot(b.stage), belowOff = await shot(b.below);
@@ -119,6 +122,7 @@ describe('a figure’s canvas', () => {
           samples.push({ frames: window.__tgRenderer ? window.__tgRenderer.frames : 0,
             stillHidden: getComputedStyle(root.querySelector('.still')).visibility === 'hidden',
             viewHidden: getComputedStyle(root.querySelector('canvas.view')).visibility === 'hidden',
+            covered: root.querySelector('.stage').classList.contains('covered'),
             off: Math.hypot(r.left + r.width / 2 - p.x, r.top + r.height / 2 - p.y) });
         }
         if (samples.length < 40) requestAnimationFrame(tick);
@@ -131,17 +135,18 @@ describe('a figure’s canvas', () => {
       const page = await context.newPage();
       await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
       await page.waitForFunction(() => (window as unknown as { __firstFrames: unknown[] }).__firstFrames.length >= 40, null, { timeout: 30_000 });
-      const samples = await page.evaluate(() => (window as unknown as { __firstFrames: { frames: number; stillHidden: boolean; viewHidden: boolean; off: number }[] }).__firstFrames);
+      const samples = await page.evaluate(() => (window as unknown as { __firstFrames: { frames: number; stillHidden: boolean; viewHidden: boolean; covered: boolean; off: number }[] }).__firstFrames);
       expect(samples[0]!.frames, 'sampled from before the first frame').toBe(0);
       expect(samples.at(-1)!.frames, 'drawn by the end').toBeGreaterThan(0);
       for (const [i, s] of samples.entries()) {
         expect(s.off, `sample ${i}: the handle's element is on its knob`).toBeLessThan(1);
-        if (s.frames === 0) {
-          expect(s.stillHidden, `sample ${i}: no frame yet, the still shows`).toBe(false);
-          expect(s.viewHidden, `sample ${i}: and the empty view is hidden`).toBe(true);
-        }
+        expect(s.viewHidden, `sample ${i}: the view is over the still (empty until its first picture)`).toBe(false);
+        if (!s.covered) expect(s.stillHidden, `sample ${i}: not yet covered, the still shows`).toBe(false);
       }
-      expect(samples.at(-1)!.stillHidden, 'once drawn, the view shows instead of the still').toBe(true);
+      expect(samples[0]!.covered, 'covered only after its first picture').toBe(false);
+      // then the still, covered by the view's opaque picture, is hidden (for assistive technology too)
+      await page.waitForFunction(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector('.stage.covered') !== null, null, { timeout: 10_000 });
+      expect(await page.evaluate(() => getComputedStyle(document.querySelector('tg-figure')!.shadowRoot!.querySelector('.still')!).visibility)).toBe('hidden');
     } finally {
       await context.close();
     }
@@ -176,6 +181,77 @@ describe('a figure’s canvas', () => {
       const empty = await page.screenshot({ clip });
       expect(shots.filter((s) => s.drawn).length, `the view took the still’s place (${waited})`).toBe(3);
       for (const [i, s] of shots.entries()) expect(s.shot.equals(empty), `shot ${i} of ${waited} (${s.drawn ? 'view' : 'still'}): the stage is not empty`).toBe(false);
+    } finally {
+      await context.close();
+    }
+  });
+  it('the view’s picture is opaque, the stage’s own colour where the scene draws nothing, and the focus ring is drawn over it', async () => {
+    // Opaque: a magenta stage under it changes nothing on screen (an alpha picture would show it everywhere but the
+    // scene). So the still under the view is covered from the moment the browser shows the picture, however late.
+    const context = await browser().newContext({ viewport: { width: 640, height: 800 } });
+    try {
+      const page = await context.newPage();
+      await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      await page.waitForFunction(() => document.querySelector('tg-figure')?.shadowRoot?.querySelector('.stage.covered') !== null, null, { timeout: 30_000 });
+      const stage = await stageBox(page);
+      const clip = { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 };
+      const setStage = (bg: string) => page.evaluate((c) => { document.querySelector('tg-figure')!.shadowRoot!.querySelector<HTMLElement>('.stage')!.style.background = c; }, bg);
+      const frames = () => page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
+      await twoFrames(page);
+      const f0 = await frames();
+      const plain = await page.screenshot({ clip });
+      await setStage('#ff00ff');
+      await twoFrames(page);
+      const magenta = await page.screenshot({ clip });
+      await setStage('');
+      expect(await frames(), 'no frame drawn meanwhile').toBe(f0);
+      expect(magenta.equals(plain), 'the magenta stage does not show through the view').toBe(true);
+
+      // The ring round the focused 3-D view shows over its opaque picture: a strip along its left edge, inside the ring.
+      const whole = { x: Math.ceil(stage.x) + 1, y: stage.y + stage.height / 4, width: 1, height: stage.height / 2 };
+      const unfocused = await page.screenshot({ clip: whole });
+      await page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelector<HTMLElement>('.stage')!.focus({ focusVisible: true } as FocusOptions));
+      await twoFrames(page);
+      const focusedShot = await page.screenshot({ clip: whole });
+      expect(await page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.activeElement?.matches('.stage:focus-visible') ?? false), 'the stage has the focus, visibly').toBe(true);
+      expect(focusedShot.equals(unfocused), 'the focus ring is on screen').toBe(false);
+    } finally {
+      await context.close();
+    }
+  });
+
+  it('a theme change on a live figure never leaves the stage empty: the old view shows until the new one has drawn', async () => {
+    const context = await browser().newContext({ viewport: { width: 640, height: 800 } });
+    try {
+      const page = await context.newPage();
+      await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+      await page.waitForFunction(() => document.querySelector('tg-figure')?.shadowRoot?.querySelector('.stage.covered') !== null, null, { timeout: 30_000 });
+      const stage = await stageBox(page);
+      const clip = { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 };
+      const views = () => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelectorAll('canvas.view').length);
+      const light = await page.screenshot({ clip });
+      await page.evaluate(() => document.querySelector('tg-figure')!.setAttribute('theme', 'dark'));
+      // Shots until the old view is gone and three more, or 40 s.
+      const shots: Buffer[] = [];
+      const counts: number[] = [];
+      const started = Date.now();
+      for (let after = 0; after < 3 && Date.now() - started < 40_000; ) {
+        const n = await views();
+        counts.push(n);
+        shots.push(await page.screenshot({ clip }));
+        if (n === 1) after++;
+      }
+      const waited = `${shots.length} shots in ${((Date.now() - started) / 1000).toFixed(1)} s, views on the stage: ${counts.join(' ')}`;
+      // The stage with neither still nor view (the theme changes at once, so in the dark one): no shot may be that.
+      await page.evaluate(() => {
+        for (const el of document.querySelector('tg-figure')!.shadowRoot!.querySelectorAll<HTMLElement>('.still, canvas.view')) el.style.visibility = 'hidden';
+      });
+      await twoFrames(page);
+      const empty = await page.screenshot({ clip });
+      for (const [i, shot] of shots.entries()) expect(shot.equals(empty), `shot ${i} of ${waited}: the stage is not empty`).toBe(false);
+      expect(counts.filter((n) => n === 1).length, `the old view went (${waited})`).toBe(3);
+      expect(Math.max(...counts), `the old and the new view were on the stage together (${waited})`).toBe(2);
+      expect(shots.at(-1)!.equals(light), 'the view is in the dark theme now').toBe(false);
     } finally {
       await context.close();
     }

@@ -160,7 +160,7 @@ describe('pack (src/scenes/draw/pack.ts)', () => {
         return { geometry: r.geometry, mode: r.mode, start: r.start, count: r.count, matrix: 32 + 16 * i, material: { lit: r.lit, color: r.color, emissive: r.emissive, opacity: r.opacity, transparent: r.transparent, depthTest: r.depthTest, depthWrite: r.depthWrite, side: r.side } };
       });
       const frame = { matrices, ambient: light, lightDirection: [0, 1, 0] as [number, number, number], lightColor: [1, 2, 3] as [number, number, number], items };
-      const back = unpackFrame(packFrame(frame), { id: 7, width: 10, height: 20, pixelRatio: 2, labels: [], rings: [] })!;
+      const back = unpackFrame(packFrame(frame), { id: 7, width: 10, height: 20, pixelRatio: 2, background: [0.25, 0.5, 1], labels: [], rings: [] })!;
       expect(back.items).toEqual(items);
       expect([...back.matrices]).toEqual([...matrices]);
       expect([back.ambient, back.lightDirection, back.lightColor]).toEqual([light, [0, 1, 0], [1, 2, 3]]);
@@ -170,7 +170,7 @@ describe('pack (src/scenes/draw/pack.ts)', () => {
 
   it('an array that is not a whole frame is refused (null), not drawn', () => {
     for (const bad of [new Float32Array(0), new Float32Array(40), new Float32Array(41 + 31), [1, 2, 3] as unknown as Float32Array, null as unknown as Float32Array]) {
-      expect(unpackFrame(bad, { id: 1, width: 1, height: 1, pixelRatio: 1, labels: [], rings: [] })).toBeNull();
+      expect(unpackFrame(bad, { id: 1, width: 1, height: 1, pixelRatio: 1, background: [0, 0, 0], labels: [], rings: [] })).toBeNull();
     }
   });
 });

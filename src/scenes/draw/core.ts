@@ -106,7 +106,7 @@ export class DrawCore {
       switch (msg.type) {
         case 'view': this.addView(msg.id, msg.canvas); break;
         case 'drop-view':
-          this.views.delete(msg.id);
+          if (!msg.keepPicture) this.views.delete(msg.id);
           this.pending.delete(msg.id);
           this.last.delete(msg.id);
           this.moving.delete(msg.id);

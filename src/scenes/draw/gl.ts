@@ -113,7 +113,6 @@ export class GLRenderer {
     this.current = null;
     this.blend = this.depthTest = this.depthMask = this.frontCW = null;
     this.cull = null;
-    gl.clearColor(0, 0, 0, 0);
     gl.clearDepth(1);
     gl.depthFunc(gl.LEQUAL);
     gl.blendEquation(gl.FUNC_ADD);
@@ -159,11 +158,14 @@ export class GLRenderer {
     this.geometries.delete(id);
   }
 
-  /** Draws `frame` into the bottom-left `width` × `height` device pixels of the drawing buffer (cleared first). */
+  /** Draws `frame` into the bottom-left `width` × `height` device pixels of the drawing buffer (cleared first, to
+   *  the frame's opaque background). */
   render(frame: ViewFrame, width: number, height: number): void {
     const gl = this.gl;
     gl.viewport(0, 0, width, height);
     gl.scissor(0, 0, width, height);
+    const [r, g, b] = frame.background;
+    gl.clearColor(r, g, b, 1);
     this.setDepthMask(true); // a clear writes depth only through the mask
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const m = frame.matrices;

@@ -129,6 +129,9 @@ export interface ViewFrame {
   width: number;
   height: number;
   pixelRatio: number;
+  /** The stage's colour (sRGB, 0–1): the picture is opaque, cleared to it, so that it covers the still under it the
+   *  moment the browser shows it, whenever that is (the still is hidden only later: src/embed/element.ts). */
+  background: [number, number, number];
   /** Camera: view matrix (world → camera) at 0, projection at 16; then the items' model matrices. */
   matrices: Float32Array;
   /** Ambient light (colour × intensity, linear), and one directional light: unit direction toward the light (world) and colour × intensity. */
@@ -147,8 +150,9 @@ export type PackedView = Omit<ViewFrame, 'matrices' | 'ambient' | 'lightDirectio
 export type ToDraw =
   /** A figure's canvas (transferred when in a worker). Sent before its first frame. */
   | { type: 'view'; id: number; canvas: OffscreenCanvas | HTMLCanvasElement }
-  /** The figure is gone: forget its canvas. */
-  | { type: 'drop-view'; id: number }
+  /** The figure is gone: forget its canvas; or, with `keepPicture`, draw it no more but keep its canvas (and so its
+   *  last picture) until a second 'drop-view' (a figure rebuilt in another theme shows it until the new view draws). */
+  | { type: 'drop-view'; id: number; keepPicture?: boolean }
   /** New or changed geometries, geometries no longer used, label styles not sent before (after forgetting all those
    *  sent before, when `resetStyles`), and the views to draw now. */
   | { type: 'frame'; geometries: GeometryData[]; drop: number[]; styles: LabelStyleDef[]; resetStyles: boolean; views: PackedView[] }
