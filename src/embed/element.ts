@@ -88,6 +88,8 @@ export class TgFigure extends HTMLElement {
   /** The view a theme change took down, still showing its last picture under the new one until that has drawn. */
   private releaseStale: (() => void) | null = null;
   private coverTimer = 0;
+  /** The mounted view has had its first picture. */
+  private viewDrawn = false;
   private loading: Promise<void> | null = null;
   private near = false;
   private visible = false;
@@ -562,21 +564,21 @@ export class TgFigure extends HTMLElement {
   }
 
   private unmountScene(): void {
-    if (!this.remounting) {
-      this.dropStale();
-      clearTimeout(this.coverTimer);
-      this.coverTimer = 0;
-    }
+    clearTimeout(this.coverTimer); // it was this view's
+    this.coverTimer = 0;
+    if (!this.remounting) this.dropStale();
     if (!this.mounted) return;
-    if (this.remounting) {
+    if (this.remounting && (this.viewDrawn || !this.releaseStale)) {
       // A rebuild in another theme keeps showing the old view's last picture (its still is not fetched) until the
       // new view has drawn; anything else shows the still until the next view's first picture.
       this.dropStale();
       this.releaseStale = this.mounted.dispose(true);
     } else {
+      // (rebuilt again before this view drew: the older view's picture stays instead)
       this.mounted.dispose();
-      this.stage.classList.remove('drawn', 'covered');
+      if (!this.remounting) this.stage.classList.remove('drawn', 'covered');
     }
+    this.viewDrawn = false;
     this.mounted = null;
     if (this.statusValue === 'live') this.setStatus(this.def ? 'still' : 'waiting');
   }
@@ -585,6 +587,7 @@ export class TgFigure extends HTMLElement {
    *  paths to the screen, in either order, so the view's picture is opaque and goes over the still (and over the
    *  view a theme change took down); those go only COVER_MS later, when the picture has surely reached the screen. */
   private onViewDrawn(): void {
+    this.viewDrawn = true;
     this.stage.classList.add('drawn');
     clearTimeout(this.coverTimer);
     this.coverTimer = window.setTimeout(() => {

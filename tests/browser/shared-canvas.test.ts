@@ -230,17 +230,36 @@ describe('a figure’s canvas', () => {
       const clip = { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 };
       const views = () => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelectorAll('canvas.view').length);
       const light = await page.screenshot({ clip });
-      await page.evaluate(() => document.querySelector('tg-figure')!.setAttribute('theme', 'dark'));
       // Shots until the old view is gone and three more, or 40 s.
       const shots: Buffer[] = [];
       const counts: number[] = [];
       const started = Date.now();
-      for (let after = 0; after < 3 && Date.now() - started < 40_000; ) {
-        const n = await views();
-        counts.push(n);
-        shots.push(await page.screenshot({ clip }));
-        if (n === 1) after++;
-      }
+      const shootUntilOneView = async () => {
+        for (let after = 0; after < 3 && Date.now() - started < 40_000; ) {
+          const n = await views();
+          counts.push(n);
+          shots.push(await page.screenshot({ clip }));
+          if (n === 1) after++;
+        }
+      };
+      await page.evaluate(() => document.querySelector('tg-figure')!.setAttribute('theme', 'dark'));
+      await shootUntilOneView();
+      // Twice in a row, the second before the first's view has drawn: the picture kept is the last one drawn.
+      const lastDrawnKept = await page.evaluate(() => new Promise<boolean>((done) => {
+        const f = document.querySelector('tg-figure')!;
+        const drawnView = f.shadowRoot!.querySelector('canvas.view')!;
+        // the second change as soon as the first one's view is on the stage (it has not drawn yet)
+        const seen = new MutationObserver(() => {
+          if (f.shadowRoot!.querySelectorAll('canvas.view').length < 2) return;
+          seen.disconnect();
+          f.setAttribute('theme', 'dark');
+          setTimeout(() => done(drawnView.isConnected), 0);
+        });
+        seen.observe(f.shadowRoot!, { childList: true, subtree: true });
+        f.setAttribute('theme', 'light');
+      }));
+      expect(lastDrawnKept, 'the view drawn last is kept through both rebuilds').toBe(true);
+      await shootUntilOneView();
       const waited = `${shots.length} shots in ${((Date.now() - started) / 1000).toFixed(1)} s, views on the stage: ${counts.join(' ')}`;
       // The stage with neither still nor view (the theme changes at once, so in the dark one): no shot may be that.
       await page.evaluate(() => {
@@ -249,7 +268,7 @@ describe('a figure’s canvas', () => {
       await twoFrames(page);
       const empty = await page.screenshot({ clip });
       for (const [i, shot] of shots.entries()) expect(shot.equals(empty), `shot ${i} of ${waited}: the stage is not empty`).toBe(false);
-      expect(counts.filter((n) => n === 1).length, `the old view went (${waited})`).toBe(3);
+      expect(counts.filter((n) => n === 1).length, `the old view went, each time (${waited})`).toBe(6);
       expect(Math.max(...counts), `the old and the new view were on the stage together (${waited})`).toBe(2);
       expect(shots.at(-1)!.equals(light), 'the view is in the dark theme now').toBe(false);
     } finally {
