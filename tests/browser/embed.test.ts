@@ -239,6 +239,9 @@ describe('a course page on another origin: two figures by script tag, one by ifr
   });
 
   it('the iframe posts tg:resize and lti.frameResize on load and when its size changes; the host follows it', async () => {
+    // On screen: Chromium does not lay out a cross-origin frame that is off screen (no resize is seen there until it
+    // comes near; then it is, and the host follows). The test before this one scrolled to it; alone, it must too.
+    await page.evaluate(() => document.querySelector('iframe.tg')!.scrollIntoView({ block: 'start' }));
     const frame = await frameOf(page);
     const resizes = async () => (await messages(page)).filter((m) => m.fromFrame && (m.data as { type?: string }).type === 'tg:resize');
     await expect.poll(async () => (await resizes()).length).toBeGreaterThan(0);
