@@ -3,7 +3,7 @@
 // and 2 device pixels per px, where the figures scroll with the text. And its pace (src/scenes/draw/pace.ts): on a
 // software rasterizer a large view is drawn with fewer pixels while it is dragged, and sharp again when it stops.
 // And its first frame: the still shows until it, and the handles are on their knobs before it.
-import type { Page } from 'playwright-core';
+import type { BrowserContext, Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { drawStats, openPage } from './harness.ts';
 import { rawMouse, stageBox, twoFrames } from './drag-cost.ts';
@@ -20,6 +20,15 @@ const read = (page: Page): Promise<Read> => page.evaluate((s) => {
   const frames = (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames;
   return { canvas: box(root.querySelector('canvas.view')!.getBoundingClientRect()), stage: box(root.querySelector('.stage')!.getBoundingClientRect()), below: box(root.querySelector('.strip')!.getBoundingClientRect()), frames };
 }, FIG);
+
+/** The embed page's flagship, once its view has covered its still; its stage, and the stage less 4 px all round. */
+async function coveredEmbed(context: BrowserContext) {
+  const page = await context.newPage();
+  await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
+  await page.waitForFunction(() => document.querySelector('tg-figure')?.shadowRoot?.querySelector('.stage.covered') !== null, null, { timeout: 30_000 });
+  const stage = await stageBox(page);
+  return { page, stage, clip: { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 } };
+}
 
 describe('a figure’s canvas', () => {
   const browser = useBrowser();
@@ -185,16 +194,13 @@ describe('a figure’s canvas', () => {
       await context.close();
     }
   });
+
   it('the view’s picture is opaque, the stage’s own colour where the scene draws nothing, and the focus ring is drawn over it', async () => {
     // Opaque: a magenta stage under it changes nothing on screen (an alpha picture would show it everywhere but the
     // scene). So the still under the view is covered from the moment the browser shows the picture, however late.
     const context = await browser().newContext({ viewport: { width: 640, height: 800 } });
     try {
-      const page = await context.newPage();
-      await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
-      await page.waitForFunction(() => document.querySelector('tg-figure')?.shadowRoot?.querySelector('.stage.covered') !== null, null, { timeout: 30_000 });
-      const stage = await stageBox(page);
-      const clip = { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 };
+      const { page, stage, clip } = await coveredEmbed(context);
       const setStage = (bg: string) => page.evaluate((c) => { document.querySelector('tg-figure')!.shadowRoot!.querySelector<HTMLElement>('.stage')!.style.background = c; }, bg);
       const frames = () => page.evaluate(() => (window as unknown as { __tgRenderer: { frames: number } }).__tgRenderer.frames);
       await twoFrames(page);
@@ -223,11 +229,7 @@ describe('a figure’s canvas', () => {
   it('a theme change on a live figure never leaves the stage empty: the old view shows until the new one has drawn', async () => {
     const context = await browser().newContext({ viewport: { width: 640, height: 800 } });
     try {
-      const page = await context.newPage();
-      await page.goto(`${inject('siteUrl')}embed.html#figure=arbitrary-axis`);
-      await page.waitForFunction(() => document.querySelector('tg-figure')?.shadowRoot?.querySelector('.stage.covered') !== null, null, { timeout: 30_000 });
-      const stage = await stageBox(page);
-      const clip = { x: stage.x + 4, y: stage.y + 4, width: stage.width - 8, height: stage.height - 8 };
+      const { page, clip } = await coveredEmbed(context);
       const views = () => page.evaluate(() => document.querySelector('tg-figure')!.shadowRoot!.querySelectorAll('canvas.view').length);
       const light = await page.screenshot({ clip });
       // Shots until the old view is gone and three more, or 40 s.
