@@ -4,14 +4,16 @@
 import { defineConfig } from 'vite';
 import { resolve } from 'node:path';
 import { chapterPlugin } from './src/content/vite-plugin.ts';
+import { precompressPlugin } from './src/content/precompress.ts';
 
 const root = resolve(import.meta.dirname, 'src/pages');
 
 export default defineConfig({
   root,
   base: './',
-  // The chapter page's content: chapters/*.md rendered at build time (and on every change in dev).
-  plugins: [chapterPlugin({ dir: resolve(import.meta.dirname, 'chapters') })],
+  // The chapter page's content: chapters/*.md rendered at build time (and on every change in dev); and, after a build,
+  // a Brotli copy of each text file for hosts that send precompressed files (src/content/precompress.ts).
+  plugins: [chapterPlugin({ dir: resolve(import.meta.dirname, 'chapters') }), precompressPlugin()],
   publicDir: resolve(import.meta.dirname, 'public'),
   build: {
     outDir: resolve(import.meta.dirname, 'dist'),

@@ -1,7 +1,9 @@
-// `npm run bench:pages`: builds the site into a temporary folder, serves it (gzip, CSP, as tests/browser/server.ts
-// does), drives the system Chromium and prints ONE table against the budgets of issues #4 and #6:
-//   - JS, CSS and font bytes as sent (gzip) for the first screen (everything loaded before the first scroll) and in
-//     all (after scrolling through the whole chapter), plus the entry script and the HTML;
+// `npm run bench:pages`: builds the site into a temporary folder, serves it (the build's Brotli copies, else gzip; CSP,
+// COOP: as tests/browser/server.ts does), drives the system Chromium and prints ONE table against the budgets of
+// issues #4 and #6:
+//   - JS, CSS and font bytes, gzipped (the budgets' measure; the text files as the server would gzip them), for the
+//     first screen (everything loaded before the first scroll) and in all (after scrolling through the whole
+//     chapter), plus the entry script and the HTML; and the HTML and the JS as sent (Brotli);
 //   - WebGL contexts created / lost over that scroll;
 //   - cumulative layout shift over that scroll;
 //   - dragging the `arbitrary-axis` handle on the chapter page, 300 real pointer moves: main-thread ms per move (CDP
@@ -25,12 +27,13 @@
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { cpus, loadavg, tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { extname, join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, drawStats, gotoPage, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { COOP, startStaticServer } from '../browser/server.ts';
 import { dragThenPeer, floorDragCost, PEER_RATIO, stageBox, twoFrames, type AxisDrag, type Floor } from '../browser/drag-cost.ts';
+import { COMPRESSIBLE } from '../../src/content/precompress.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
@@ -87,7 +90,9 @@ const INSTRUMENT = () => {
 };
 
 type Kind = 'js' | 'css' | 'font' | 'html' | 'image' | 'other';
-interface Loaded { url: string; kind: Kind; bytes: number }
+/** A response: its bytes gzipped (what the budgets count: text files gzipped at the server's level, the rest as they
+ *  are), and the bytes as sent (Brotli for text files, since browsers accept it: tests/browser/server.ts). */
+interface Loaded { url: string; kind: Kind; bytes: number; sent: number }
 
 function kindOf(url: string, type: string): Kind {
   if (type === 'script' || /\.m?js(\?|$)/.test(url)) return 'js';
@@ -99,6 +104,7 @@ function kindOf(url: string, type: string): Kind {
 }
 
 const sum = (xs: Loaded[], k: Kind) => xs.filter((x) => x.kind === k).reduce((s, x) => s + x.bytes, 0);
+const sent = (xs: Loaded[], k: Kind) => xs.filter((x) => x.kind === k).reduce((s, x) => s + x.sent, 0);
 
 interface PageLoad {
   first: Loaded[];
@@ -118,9 +124,13 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
   await context.addInitScript(INSTRUMENT);
   const page = await context.newPage();
   const loaded: Loaded[] = [];
+  const bodies: Promise<void>[] = [];
   page.on('response', (r) => {
-    const len = Number(r.headers()['content-length'] ?? NaN); // the server sends the gzip length for what it gzips
-    loaded.push({ url: r.url(), kind: kindOf(r.url(), r.request().resourceType()), bytes: Number.isFinite(len) ? len : 0 });
+    const len = Number(r.headers()['content-length'] ?? NaN);
+    const entry: Loaded = { url: r.url(), kind: kindOf(r.url(), r.request().resourceType()), bytes: 0, sent: Number.isFinite(len) ? len : 0 };
+    loaded.push(entry);
+    const compressible = COMPRESSIBLE.has(extname(new URL(r.url()).pathname));
+    bodies.push(r.body().then((b) => void (entry.bytes = compressible ? gzipSync(b).length : b.length), () => void (entry.bytes = entry.sent)));
   });
   await gotoPage(page, url);
   await page.waitForLoadState('networkidle');
@@ -144,6 +154,7 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
     return { gl: w.__gl, cls: w.__cls, shifts: w.__shifts };
   });
   const draw = await drawStats(page);
+  await Promise.all(bodies);
   await context.close();
   return { first, all: [...loaded], ...r, draw, statuses };
 }
@@ -402,6 +413,7 @@ async function main(): Promise<void> {
       add('CSS, first screen / all, gzip', `${kb(sum(load.first, 'css'))} / ${kb(sum(load.all, 'css'))}`, '', null);
       add('fonts, first screen / all', `${kb(sum(load.first, 'font'))} / ${kb(sum(load.all, 'font'))} (${load.first.filter((x) => x.kind === 'font').length} / ${load.all.filter((x) => x.kind === 'font').length} files)`, '', null);
       add('HTML, gzip', kb(sum(load.first, 'html')), '', null);
+      add('HTML / all JS, as sent (Brotli)', `${kb(sent(load.first, 'html'))} / ${kb(sent(load.all, 'js'))}`, '', null);
       add('images (stills), first screen / all', `${kb(sum(load.first, 'image'))} / ${kb(sum(load.all, 'image'))}`, '', null);
       const created = load.gl.created + load.draw.created, lost = load.gl.lost + load.draw.lost;
       add('WebGL contexts created / lost (full scroll; main thread + draw thread)', `${created} / ${lost} (main thread ${load.gl.created})`, '1 / 0', created === 1 && lost === 0);
@@ -480,7 +492,7 @@ async function main(): Promise<void> {
   console.log(`- node ${process.version}; Chromium ${chromiumVersion} at ${chromiumPath()}, headless; playwright-core; Lighthouse ${lhVersion}`);
   console.log(`- CPU: ${cpus()[0]?.model ?? '?'} × ${cpus().length}; load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} (at the end)`);
   console.log(`- Chromium flags: ${[...CHROMIUM_FLAGS, ...EXTRA_FLAGS].join(' ')} (Lighthouse: --headless=new --remote-debugging-port=0 plus the same, without --enable-precise-memory-info)`);
-  console.log(`- viewport ${VIEWPORT.width}×${VIEWPORT.height} at scale 1; site built by vite build (production), served by tests/browser/server.ts (gzip, CSP, COOP)`);
+  console.log(`- viewport ${VIEWPORT.width}×${VIEWPORT.height} at scale 1; site built by vite build (production), served by tests/browser/server.ts (Brotli copies from the build, else gzip; CSP, COOP)`);
   console.log(`- Lighthouse presets: desktop = lighthouse/core/config/desktop-config.js, mobile = the default config (simulated throttling); ${LH_RUNS} run(s) each, a fresh Chromium per run`);
   if (failed && process.env.BENCH_STRICT === '1') process.exitCode = 1;
 }

@@ -1,8 +1,11 @@
-// A small static server for the built site: serves dist/ at / and under a sub-path, with the CSP, COOP and gzip.
+// A small static server for the built site: serves dist/ at / and under a sub-path, with the CSP and COOP, and
+// compressed: the build's Brotli copy (NAME.br, src/content/precompress.ts) when the browser accepts Brotli, as the
+// hosts the site is meant for do, else gzip.
 import { createServer, type Server, type IncomingMessage, type ServerResponse } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { gzipSync } from 'node:zlib';
+import { COMPRESSIBLE } from '../../src/content/precompress.ts';
 
 export const CSP = "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:";
 /** The pages open in a browsing-context group of their own: no other site's window keeps a handle on them, and the
@@ -27,7 +30,6 @@ const TYPES: Record<string, string> = {
   '.txt': 'text/plain; charset=utf-8',
   '.webmanifest': 'application/manifest+json',
 };
-const COMPRESSIBLE = new Set(['.html', '.js', '.mjs', '.css', '.json', '.svg', '.txt', '.ttf', '.webmanifest']);
 
 export interface StaticServerOptions {
   /** Folder to serve. */
@@ -36,6 +38,8 @@ export interface StaticServerOptions {
   mounts?: string[];
   /** Send the Content-Security-Policy header (default true). */
   csp?: boolean;
+  /** Send the build's Brotli copies to browsers that accept Brotli (default true; false: gzip only). */
+  brotli?: boolean;
   /** Extra handler tried first; return true when it answered. */
   extra?: (req: IncomingMessage, res: ServerResponse) => boolean | Promise<boolean>;
 }
@@ -76,8 +80,16 @@ export async function startStaticServer(options: StaticServerOptions): Promise<R
       };
       if (options.csp !== false && ext === '.html') headers['Content-Security-Policy'] = CSP;
       if (ext === '.html') headers['Cross-Origin-Opener-Policy'] = COOP;
-      const acceptsGzip = /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''));
-      if (acceptsGzip && COMPRESSIBLE.has(ext)) {
+      const accepts = String(req.headers['accept-encoding'] ?? '');
+      if (options.brotli !== false && /\bbr\b/.test(accepts) && COMPRESSIBLE.has(ext)) {
+        const br = await readFile(`${file}.br`).catch(() => null);
+        if (br) {
+          headers['Content-Encoding'] = 'br';
+          headers['Vary'] = 'Accept-Encoding';
+          return send(res, 200, headers, br, req.method === 'HEAD');
+        }
+      }
+      if (/\bgzip\b/.test(accepts) && COMPRESSIBLE.has(ext)) {
         let gz = cache.get(file);
         if (!gz) cache.set(file, (gz = gzipSync(body)));
         headers['Content-Encoding'] = 'gzip';
