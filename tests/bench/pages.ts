@@ -129,7 +129,8 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
     const len = Number(r.headers()['content-length'] ?? NaN);
     const entry: Loaded = { url: r.url(), kind: kindOf(r.url(), r.request().resourceType()), bytes: 0, sent: Number.isFinite(len) ? len : 0 };
     loaded.push(entry);
-    const compressible = COMPRESSIBLE.has(extname(new URL(r.url()).pathname));
+    // (the chapter is fetched as its folder's URL, with no extension)
+    const compressible = entry.kind === 'html' || entry.kind === 'js' || entry.kind === 'css' || COMPRESSIBLE.has(extname(new URL(r.url()).pathname));
     bodies.push(r.body().then((b) => void (entry.bytes = compressible ? gzipSync(b).length : b.length), () => void (entry.bytes = entry.sent)));
   });
   await gotoPage(page, url);
