@@ -24,8 +24,9 @@ export function precompressDir(dir: string): number {
   let n = 0;
   for (const name of readdirSync(dir)) {
     const path = join(dir, name);
-    if (statSync(path).isDirectory()) n += precompressDir(path);
-    else if (COMPRESSIBLE.has(extname(name)) && statSync(path).size >= MIN_BYTES) {
+    const info = statSync(path);
+    if (info.isDirectory()) n += precompressDir(path);
+    else if (COMPRESSIBLE.has(extname(name)) && info.size >= MIN_BYTES) {
       writeFileSync(`${path}.br`, brotli(readFileSync(path)));
       n++;
     }

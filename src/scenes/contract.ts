@@ -90,7 +90,6 @@ export interface FigureScene<S extends AnyState, D> {
   dispose?(): void;
 }
 
-/** A figure module's default export. */
 /** How far a handle's vector may be dragged or lengthened: its `radius`, for `free` 4 when it has none. */
 export function freeReach(spec: HandleSpec): number {
   return spec.radius ?? 4;
@@ -102,6 +101,7 @@ export function coarsePointer(): boolean {
   return typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
 }
 
+/** A figure module's default export. */
 export function defineFigure<S extends AnyState, D>(def: FigureDefinition<S, D>): FigureDefinition<S, D> {
   return def;
 }

@@ -27,13 +27,12 @@
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { cpus, loadavg, tmpdir } from 'node:os';
-import { extname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, drawStats, gotoPage, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { COOP, startStaticServer } from '../browser/server.ts';
 import { dragThenPeer, floorDragCost, PEER_RATIO, stageBox, twoFrames, type AxisDrag, type Floor } from '../browser/drag-cost.ts';
-import { COMPRESSIBLE } from '../../src/content/precompress.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
@@ -129,8 +128,7 @@ async function loadAndScroll(browser: Browser, url: string): Promise<PageLoad> {
     const len = Number(r.headers()['content-length'] ?? NaN);
     const entry: Loaded = { url: r.url(), kind: kindOf(r.url(), r.request().resourceType()), bytes: 0, sent: Number.isFinite(len) ? len : 0 };
     loaded.push(entry);
-    // (the chapter is fetched as its folder's URL, with no extension)
-    const compressible = entry.kind === 'html' || entry.kind === 'js' || entry.kind === 'css' || COMPRESSIBLE.has(extname(new URL(r.url()).pathname));
+    const compressible = r.headers()['content-encoding'] !== undefined; // what the server compresses, by its own rule
     bodies.push(r.body().then((b) => void (entry.bytes = compressible ? gzipSync(b).length : b.length), () => void (entry.bytes = entry.sent)));
   });
   await gotoPage(page, url);

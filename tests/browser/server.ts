@@ -72,7 +72,6 @@ export async function startStaticServer(options: StaticServerOptions): Promise<R
       const info = await stat(file).catch(() => null);
       if (!info || !info.isFile()) return send(res, 404, 'text/plain; charset=utf-8', Buffer.from('not found'));
       const ext = extname(file);
-      const body = await readFile(file);
       const headers: Record<string, string> = {
         'Content-Type': TYPES[ext] ?? 'application/octet-stream',
         'Cache-Control': /\/assets\//.test(file) ? 'public, max-age=31536000, immutable' : 'no-cache',
@@ -91,12 +90,12 @@ export async function startStaticServer(options: StaticServerOptions): Promise<R
       }
       if (/\bgzip\b/.test(accepts) && COMPRESSIBLE.has(ext)) {
         let gz = cache.get(file);
-        if (!gz) cache.set(file, (gz = gzipSync(body)));
+        if (!gz) cache.set(file, (gz = gzipSync(await readFile(file))));
         headers['Content-Encoding'] = 'gzip';
         headers['Vary'] = 'Accept-Encoding';
         return send(res, 200, headers, gz, req.method === 'HEAD');
       }
-      return send(res, 200, headers, body, req.method === 'HEAD');
+      return send(res, 200, headers, await readFile(file), req.method === 'HEAD');
     } catch (error) {
       send(res, 500, 'text/plain; charset=utf-8', Buffer.from(String(error)));
     }
