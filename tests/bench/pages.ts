@@ -6,12 +6,13 @@
 //     chapter), plus the entry script and the HTML; and the HTML and the JS as sent (Brotli);
 //   - WebGL contexts created / lost over that scroll;
 //   - cumulative layout shift over that scroll;
-//   - dragging the `arbitrary-axis` handle on the chapter page, 300 real pointer moves: main-thread ms per move (CDP
-//     Performance.getMetrics TaskDuration delta ÷ 300, and its CPU time, ThreadTime ÷ 300), the median time of one
-//     pointermove's handlers (performance.now around its dispatch), and the longest task (PerformanceObserver longtask);
-//     then, on the same moves in the same browser, the drag's peer and its floors (tests/browser/drag-cost.ts): what a
-//     page that only listens, moves one div, sets one text node, or has a worker draw its canvas (and rewrite 48
-//     numbers five times a second beside it) costs per move here;
+//   - dragging the `arbitrary-axis` handle on the chapter page, 300 real pointer moves, three times (BENCH_DRAG_RUNS),
+//     each drag followed by its peer: the median drag's main-thread ms per move (CDP Performance.getMetrics
+//     TaskDuration delta ÷ 300, and its CPU time, ThreadTime ÷ 300), with every drag's beside it, the median time of
+//     one pointermove's handlers (performance.now around its dispatch), and the longest task of all the drags
+//     (PerformanceObserver longtask); then, on the same moves in the same browser, the floors
+//     (tests/browser/drag-cost.ts): what a page that only listens, moves one div, sets one text node, or has a worker
+//     draw its canvas (and rewrite 48 numbers five times a second beside it) costs per move here;
 //   - JS heap growth over 5,000 drag moves (CDP HeapProfiler.collectGarbage + Runtime.getHeapUsage, after the first
 //     500 and after 5,000);
 //   - Lighthouse 12 (performance, accessibility, best practices, SEO) with the desktop and the mobile (default) presets,
@@ -23,6 +24,8 @@
 //
 // Environment: BENCH_DIST=dir   use an existing build instead of building;
 //              BENCH_LH_RUNS=n  Lighthouse runs per preset (default 3; 0 skips Lighthouse);
+//              BENCH_DRAG_RUNS=n  300-move drags of the flagship, each followed by its peer (default 3; the median drag is
+//                               the row, every drag is listed beside it);
 //              BENCH_STRICT=1   exit 1 when a budget is missed.
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -36,6 +39,7 @@ import { dragThenPeer, floorDragCost, PEER_RATIO, stageBox, twoFrames, type Axis
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
+const DRAG_RUNS = Math.max(1, Number(process.env.BENCH_DRAG_RUNS ?? 3));
 const VIEWPORT = { width: 1280, height: 800 };
 const EXTRA_FLAGS = ['--enable-precise-memory-info'];
 const FIG = 'tg-figure[name="arbitrary-axis"]';
@@ -185,6 +189,12 @@ async function measureDrag(page: Page, cdp: CDPSession): Promise<Drag> {
   // The peer in the same run: one canvas of the stage's size and place, cleared on each of the same moves.
   const { figure, peer } = await dragThenPeer(page, cdp, page.context().browser()!, VIEWPORT, pathPoint, FIG);
   return { ...figure, peerMsPerMove: peer.taskMsPerMove };
+}
+
+/** The drag whose main-thread time per move is the median of `runs` (the lower middle one of an even number). */
+function medianRun(runs: Drag[]): Drag {
+  const sorted = [...runs].sort((a, b) => a.taskMsPerMove - b.taskMsPerMove);
+  return sorted[Math.floor((sorted.length - 1) / 2)]!;
 }
 
 async function heapAfterGc(cdp: CDPSession): Promise<number> {
@@ -423,14 +433,20 @@ async function main(): Promise<void> {
     await part('dragging the arbitrary-axis handle', async () => {
       log('dragging the arbitrary-axis handle (300 moves)…');
       const f = await openFlagship(browser, url);
-      const drag = await measureDrag(f.page, f.cdp);
-      add('drag: main-thread ms per pointermove (TaskDuration ÷ 300)', drag.taskMsPerMove.toFixed(2), '≤ 2 ms', drag.taskMsPerMove <= 2);
-      add('drag: the peer (one stage-sized canvas cleared per move), same run', `${drag.peerMsPerMove.toFixed(2)} ms/move; the figure is ${(drag.taskMsPerMove / drag.peerMsPerMove).toFixed(2)} × it`, `≤ ${PEER_RATIO} × in npm test`, drag.taskMsPerMove <= PEER_RATIO * drag.peerMsPerMove);
-      add('drag: pointermove handlers, median (p95) ms', `${drag.handlerMedian.toFixed(2)} (${drag.handlerP95.toFixed(2)})`, '≤ 2 ms', drag.handlerMedian <= 2);
-      add('drag: main-thread CPU ms per move (ThreadTime ÷ 300)', drag.cpuMsPerMove.toFixed(2), '', null);
-      add('drag: script / layout / style ms per move', `${drag.scriptMsPerMove.toFixed(2)} / ${drag.layoutMsPerMove.toFixed(2)} / ${drag.styleMsPerMove.toFixed(2)}`, '', null);
+      const runs: Drag[] = [];
+      for (let k = 0; k < DRAG_RUNS; k++) runs.push(await measureDrag(f.page, f.cdp));
+      const drag = medianRun(runs);
+      const list = (pick: (d: Drag) => number) => (runs.length > 1 ? `  [${runs.map((d) => pick(d).toFixed(2)).join(', ')}]` : '');
+      const ratio = (d: Drag) => d.taskMsPerMove / d.peerMsPerMove;
+      const longest = Math.max(...runs.map((d) => d.longest));
+      const of = runs.length > 1 ? `, median of ${runs.length}` : '';
+      add(`drag: main-thread ms per pointermove (TaskDuration ÷ 300${of})`, `${drag.taskMsPerMove.toFixed(2)}${list((d) => d.taskMsPerMove)}`, '≤ 2 ms', drag.taskMsPerMove <= 2);
+      add('drag: the peer (one stage-sized canvas cleared per move), same run, after each drag', `${median(runs.map((d) => d.peerMsPerMove)).toFixed(2)} ms/move${list((d) => d.peerMsPerMove)}; the figure is ${median(runs.map(ratio)).toFixed(2)} × it${list(ratio)}`, `≤ ${PEER_RATIO} × in npm test`, runs.every((d) => ratio(d) <= PEER_RATIO));
+      add('drag: pointermove handlers, median (p95) ms (the median drag)', `${drag.handlerMedian.toFixed(2)} (${drag.handlerP95.toFixed(2)})`, '≤ 2 ms', drag.handlerMedian <= 2);
+      add('drag: main-thread CPU ms per move (ThreadTime ÷ 300)', `${drag.cpuMsPerMove.toFixed(2)}${list((d) => d.cpuMsPerMove)}`, '', null);
+      add('drag: script / layout / style ms per move (the median drag)', `${drag.scriptMsPerMove.toFixed(2)} / ${drag.layoutMsPerMove.toFixed(2)} / ${drag.styleMsPerMove.toFixed(2)}`, '', null);
       add('drag: wall ms per awaited move (frame-bound)', drag.wallMsPerMove.toFixed(0), '', null);
-      add('drag: longest task', `${drag.longest.toFixed(0)} ms`, '≤ 50 ms', drag.longest <= 50);
+      add(`drag: longest task${runs.length > 1 ? ` (in all ${runs.length} drags)` : ''}`, `${longest.toFixed(0)} ms`, '≤ 50 ms', longest <= 50);
       const box = await stageBox(f.page, FIG);
       const floors: string[] = [];
       for (const floor of FLOORS) floors.push((await floorDragCost(browser, VIEWPORT, box, floor, (i) => pathPoint(drag.start, i))).taskMsPerMove.toFixed(2));
