@@ -3,8 +3,9 @@
 // Which boxes overflow changes only when their widths or their contents' do. While the chapter is laid out in slices
 // (reveal-boot.js) the boxes appear one by one, so each is watched. Once it is all laid out a box's size follows the
 // chapter's (its width, or its height as fonts arrive) or the viewport's (a media query), so the chapter, the window
-// and the fonts are watched instead: the browser checks every watched box in every frame it draws, and the 71 boxes cost
-// 65 µs of the main thread's 1.2 ms a frame while a figure was dragged (CDP trace, LocalFrameView::NotifyResizeObservers).
+// and the fonts are watched instead: the browser checks every watched box in every frame it draws, and the 71 boxes
+// cost 65 µs of the main thread's 1.2 ms a frame while a figure was dragged (CDP trace,
+// LocalFrameView::NotifyResizeObservers).
 export function initEquations(): void {
   const boxes = [...document.querySelectorAll<HTMLElement>('.eq-body')];
   if (!boxes.length) return;

@@ -38,8 +38,18 @@ import { COOP, startStaticServer } from '../browser/server.ts';
 import { dragThenPeer, floorDragCost, PEER_RATIO, stageBox, twoFrames, type AxisDrag, type Floor } from '../browser/drag-cost.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
-const LH_RUNS = Number(process.env.BENCH_LH_RUNS ?? 3);
-const DRAG_RUNS = Math.max(1, Number(process.env.BENCH_DRAG_RUNS ?? 3));
+/** A whole number ≥ `least` from the environment variable `name`, else `fallback` when it is unset; anything else
+ * stops the bench with the reason. */
+function envCount(name: string, fallback: number, least: number): number {
+  const raw = process.env[name];
+  if (raw === undefined || raw === '') return fallback;
+  const n = Number(raw);
+  if (Number.isInteger(n) && n >= least) return n;
+  console.error(`[bench:pages] ${name}=${JSON.stringify(raw)}: expected a whole number ≥ ${least}`);
+  process.exit(2);
+}
+const LH_RUNS = envCount('BENCH_LH_RUNS', 3, 0);
+const DRAG_RUNS = envCount('BENCH_DRAG_RUNS', 3, 1);
 const VIEWPORT = { width: 1280, height: 800 };
 const EXTRA_FLAGS = ['--enable-precise-memory-info'];
 const FIG = 'tg-figure[name="arbitrary-axis"]';
@@ -431,7 +441,7 @@ async function main(): Promise<void> {
     });
 
     await part('dragging the arbitrary-axis handle', async () => {
-      log('dragging the arbitrary-axis handle (300 moves)…');
+      log(`dragging the arbitrary-axis handle (${DRAG_RUNS} × 300 moves, each followed by the peer)…`);
       const f = await openFlagship(browser, url);
       const runs: Drag[] = [];
       for (let k = 0; k < DRAG_RUNS; k++) runs.push(await measureDrag(f.page, f.cdp));
