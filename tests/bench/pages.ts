@@ -16,10 +16,12 @@
 //   - JS heap growth over 5,000 drag moves (CDP HeapProfiler.collectGarbage + Runtime.getHeapUsage, after the first
 //     500 and after 5,000);
 //   - Lighthouse 12 (performance, accessibility, best practices, SEO) with the desktop and the mobile (default) presets,
-//     each the median of 3 runs, on a Chromium launched here with a remote-debugging port; then the same presets'
-//     performance on the embed page (embed.html, what an iframe shows), for comparison (no budget), and on the floor:
-//     a page of a heading and one sentence, the best any page can score on this machine, as it is and with the
-//     site's Cross-Origin-Opener-Policy (a process of its own: dearer for a light page, cheaper for the chapter).
+//     each the median of 3 runs, on a Chromium launched here with a remote-debugging port and left to choose its own
+//     graphics (software compositing here: LH_FLAGS); then the same presets' performance on the embed page
+//     (embed.html, what an iframe shows), for comparison (no budget), and on the floor: a page of a heading and one
+//     sentence, the best any page can score on this machine, as it is and with the site's
+//     Cross-Origin-Opener-Policy (a process of its own: dearer for a light page, cheaper for the chapter); and last,
+//     mobile only, the chapter and the floor with COOP with SwiftShader taken for a GPU, as the page tests run.
 // Then how it was run (Node, Chromium, CPU and load, flags, date).
 //
 // Environment: BENCH_DIST=dir   use an existing build instead of building;
@@ -52,6 +54,20 @@ const LH_RUNS = envCount('BENCH_LH_RUNS', 3, 0);
 const DRAG_RUNS = envCount('BENCH_DRAG_RUNS', 3, 1);
 const VIEWPORT = { width: 1280, height: 800 };
 const EXTRA_FLAGS = ['--enable-precise-memory-info'];
+/** How Lighthouse's Chromium gets its graphics. `own`: the page tests' flags without `--use-angle=swiftshader`, so
+ * Chromium chooses for itself, as it does on any machine without a GPU: it composites and rasters the page in software
+ * and gives WebGL to SwiftShader (allowed by --enable-unsafe-swiftshader; chrome://gpu says "Compositing: Software
+ * only", "WebGL: Software only"). `swiftshader`: the page tests' flags as they are, which make Chromium take SwiftShader
+ * for a GPU and composite and raster every page through it ("Compositing: Hardware accelerated"): an emulated GPU on
+ * the page's own two cores, which no reader's browser runs (a device with a GPU composites on it, one without
+ * composites in software). There even a page of one sentence served with COOP missed 95 on mobile in about half the
+ * runs (82–96 on 2026-12-24): its new renderer waits on the emulated GPU for its first command buffer, and the mobile
+ * simulation counts that wait four times. The budgets are read from `own`; `swiftshader` is printed beside them. */
+type LhGraphics = 'own' | 'swiftshader';
+const LH_FLAGS: Record<LhGraphics, string[]> = {
+  own: CHROMIUM_FLAGS.filter((f) => f !== '--use-angle=swiftshader'),
+  swiftshader: [...CHROMIUM_FLAGS],
+};
 const FIG = 'tg-figure[name="arbitrary-axis"]';
 const KB = 1024;
 const MB = 1024 * 1024;
@@ -268,9 +284,9 @@ function diagnosticsOf(lhr: { audits: Record<string, { displayValue?: string; nu
   return `main thread ${lhr.audits['mainthread-work-breakdown']?.displayValue ?? '?'}: ${work}; scripts: ${boot}; DOM ${lhr.audits['dom-size']?.displayValue ?? '?'}; longest tasks: ${tasks}`;
 }
 
-async function launchForLighthouse(): Promise<{ port: number; proc: ChildProcess; profile: string }> {
+async function launchForLighthouse(graphics: LhGraphics): Promise<{ port: number; proc: ChildProcess; profile: string }> {
   const profile = mkdtempSync(join(tmpdir(), 'tg-bench-lh-'));
-  const proc = spawn(chromiumPath(), ['--headless=new', '--remote-debugging-port=0', `--user-data-dir=${profile}`, ...CHROMIUM_FLAGS, 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'], detached: true }); // its own process group: stopChromium ends its helpers too
+  const proc = spawn(chromiumPath(), ['--headless=new', '--remote-debugging-port=0', `--user-data-dir=${profile}`, ...LH_FLAGS[graphics], 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'], detached: true }); // its own process group: stopChromium ends its helpers too
   const port = await new Promise<number>((ok, fail) => {
     let buf = '';
     const timer = setTimeout(() => fail(new Error(`Chromium printed no DevTools port: ${buf.slice(0, 400)}`)), 30_000);
@@ -320,12 +336,12 @@ async function removeProfile(dir: string, notes: string[]): Promise<void> {
   notes.push(`could not remove the temporary Chromium profile ${dir}`);
 }
 
-async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', runs: number, notes: string[]): Promise<LhRun[]> {
+async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', graphics: LhGraphics, runs: number, notes: string[]): Promise<LhRun[]> {
   const { default: lighthouse } = await import('lighthouse');
   const config = preset === 'desktop' ? (await import('lighthouse/core/config/desktop-config.js')).default : undefined;
   const out: LhRun[] = [];
   for (let i = 0; i < runs; i++) {
-    const chrome = await launchForLighthouse(); // a fresh browser per run: no warm caches or leftover state
+    const chrome = await launchForLighthouse(graphics); // a fresh browser per run: no warm caches or leftover state
     try {
       const t0 = Date.now();
       const result = await lighthouse(url, { port: chrome.port, output: 'json', logLevel: 'error', onlyCategories: [...CATEGORIES] }, config);
@@ -474,17 +490,22 @@ async function main(): Promise<void> {
   }
 
   // The chapter carries the issue's budgets; the embed page (what an iframe shows) is measured for comparison.
-  const lighthousePages = [
-    { label: '', url, budgets: true },
-    { label: ', embed page', url: `${url}embed.html#figure=arbitrary-axis`, budgets: false },
-    { label: ', the floor (a two-element page)', url: `${url}${FLOOR_PATH}`, budgets: false },
-    { label: ', the floor with COOP', url: `${url}${FLOOR_COOP_PATH}`, budgets: false },
+  // Then, on mobile only, the chapter and the floor with COOP again with SwiftShader taken for a GPU (see LH_FLAGS).
+  type LhTarget = { label: string; url: string; budgets: boolean; graphics: LhGraphics; presets: readonly ('desktop' | 'mobile')[] };
+  const both = ['desktop', 'mobile'] as const;
+  const lighthousePages: LhTarget[] = [
+    { label: '', url, budgets: true, graphics: 'own', presets: both },
+    { label: ', embed page', url: `${url}embed.html#figure=arbitrary-axis`, budgets: false, graphics: 'own', presets: both },
+    { label: ', the floor (a two-element page)', url: `${url}${FLOOR_PATH}`, budgets: false, graphics: 'own', presets: both },
+    { label: ', the floor with COOP', url: `${url}${FLOOR_COOP_PATH}`, budgets: false, graphics: 'own', presets: both },
+    { label: ', SwiftShader as the GPU', url, budgets: false, graphics: 'swiftshader', presets: ['mobile'] },
+    { label: ', the floor with COOP, SwiftShader as the GPU', url: `${url}${FLOOR_COOP_PATH}`, budgets: false, graphics: 'swiftshader', presets: ['mobile'] },
   ];
   if (LH_RUNS > 0) {
-    for (const target of lighthousePages) for (const preset of ['desktop', 'mobile'] as const) {
+    for (const target of lighthousePages) for (const preset of target.presets) {
       const name = `Lighthouse ${preset}${target.label}`;
       log(`${name}, ${LH_RUNS} run(s)…`);
-      const runs = await lighthouseRuns(target.url, preset, LH_RUNS, notes);
+      const runs = await lighthouseRuns(target.url, preset, target.graphics, LH_RUNS, notes);
       if (!runs.length) {
         add(name, 'FAILED (no run finished)', '', false);
         continue;
@@ -516,7 +537,7 @@ async function main(): Promise<void> {
   console.log(`- date: ${started.toISOString()} (took ${((Date.now() - started.getTime()) / 60000).toFixed(1)} min)`);
   console.log(`- node ${process.version}; Chromium ${chromiumVersion} at ${chromiumPath()}, headless; playwright-core; Lighthouse ${lhVersion}`);
   console.log(`- CPU: ${cpus()[0]?.model ?? '?'} × ${cpus().length}; load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} (at the end)`);
-  console.log(`- Chromium flags: ${[...CHROMIUM_FLAGS, ...EXTRA_FLAGS].join(' ')} (Lighthouse: --headless=new --remote-debugging-port=0 plus the same, without --enable-precise-memory-info)`);
+  console.log(`- Chromium flags: ${[...CHROMIUM_FLAGS, ...EXTRA_FLAGS].join(' ')}; Lighthouse: --headless=new --remote-debugging-port=0 ${LH_FLAGS.own.join(' ')} (Chromium's own graphics: software compositing, WebGL in SwiftShader), and for the rows marked "SwiftShader as the GPU" ${LH_FLAGS.swiftshader.join(' ')}`);
   console.log(`- viewport ${VIEWPORT.width}×${VIEWPORT.height} at scale 1; site built by vite build (production), served by tests/browser/server.ts (Brotli copies from the build, else gzip; CSP, COOP)`);
   console.log(`- Lighthouse presets: desktop = lighthouse/core/config/desktop-config.js, mobile = the default config (simulated throttling); ${LH_RUNS} run(s) each, a fresh Chromium per run`);
   if (failed && process.env.BENCH_STRICT === '1') process.exitCode = 1;
