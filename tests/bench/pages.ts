@@ -60,9 +60,10 @@ const EXTRA_FLAGS = ['--enable-precise-memory-info'];
  * only", "WebGL: Software only"). `swiftshader`: the page tests' flags as they are, which make Chromium take SwiftShader
  * for a GPU and composite and raster every page through it ("Compositing: Hardware accelerated"): an emulated GPU on
  * the page's own two cores, which no reader's browser runs (a device with a GPU composites on it, one without
- * composites in software). There even a page of one sentence served with COOP missed 95 on mobile in about half the
- * runs (82–96 on 2026-12-24): its new renderer waits on the emulated GPU for its first command buffer, and the mobile
- * simulation counts that wait four times. The budgets are read from `own`; `swiftshader` is printed beside them. */
+ * composites in software). There even a page of one sentence served with COOP missed 95 on mobile in two runs of
+ * three (14 of 21 on 2026-12-24, 82–98): its new renderer waits on the emulated GPU for its first command buffer,
+ * and the mobile simulation counts that wait four times. The budgets are read from `own`; `swiftshader` is printed
+ * beside them. */
 type LhGraphics = 'own' | 'swiftshader';
 const LH_FLAGS: Record<LhGraphics, string[]> = {
   own: CHROMIUM_FLAGS.filter((f) => f !== '--use-angle=swiftshader'),
