@@ -34,7 +34,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { cpus, loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import type { Browser, CDPSession, Page } from 'playwright-core';
+import { chromium, type Browser, type CDPSession, type Page } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath, COUNT_WEBGL_CONTEXTS, drawStats, gotoPage, launchChromium, scrollThrough } from '../browser/harness.ts';
 import { COOP, startStaticServer } from '../browser/server.ts';
 import { dragThenPeer, floorDragCost, PEER_RATIO, stageBox, twoFrames, type AxisDrag, type Floor } from '../browser/drag-cost.ts';
@@ -337,6 +337,32 @@ async function removeProfile(dir: string, notes: string[]): Promise<void> {
   notes.push(`could not remove the temporary Chromium profile ${dir}`);
 }
 
+/** What chrome://gpu says of compositing, raster and WebGL in a Chromium launched as for Lighthouse (`graphics`): the
+ * run's own record of which graphics its Lighthouse scores come from. */
+async function graphicsStatus(graphics: LhGraphics, notes: string[]): Promise<string> {
+  const chrome = await launchForLighthouse(graphics);
+  try {
+    const browser = await chromium.connectOverCDP(`http://127.0.0.1:${chrome.port}`);
+    try {
+      const page = await browser.contexts()[0]!.newPage();
+      await page.goto('chrome://gpu');
+      const read = () => document.querySelector('info-view')?.shadowRoot?.textContent ?? '';
+      await page.waitForFunction(() => (document.querySelector('info-view')?.shadowRoot?.textContent ?? '').includes('Compositing:'), null, { timeout: 15_000 });
+      const text = (await page.evaluate(read)).replace(/\s+/g, ' ');
+      const item = (name: string) => new RegExp(`\\*\\s*${name}: ([^*]+)`).exec(text)?.[1]?.trim() ?? '?';
+      return `Compositing: ${item('Compositing')}; Rasterization: ${item('Rasterization')}; WebGL: ${item('WebGL')}`;
+    } finally {
+      await browser.close();
+    }
+  } catch (error) {
+    notes.push(`chrome://gpu could not be read (${graphics}): ${String((error as Error)?.message ?? error).slice(0, 200)}`);
+    return '?';
+  } finally {
+    await stopChromium(chrome.proc);
+    await removeProfile(chrome.profile, notes);
+  }
+}
+
 async function lighthouseRuns(url: string, preset: 'desktop' | 'mobile', graphics: LhGraphics, runs: number, notes: string[]): Promise<LhRun[]> {
   const { default: lighthouse } = await import('lighthouse');
   const config = preset === 'desktop' ? (await import('lighthouse/core/config/desktop-config.js')).default : undefined;
@@ -502,7 +528,9 @@ async function main(): Promise<void> {
     { label: ', SwiftShader as the GPU', url, budgets: false, graphics: 'swiftshader', presets: ['mobile'] },
     { label: ', the floor with COOP, SwiftShader as the GPU', url: `${url}${FLOOR_COOP_PATH}`, budgets: false, graphics: 'swiftshader', presets: ['mobile'] },
   ];
+  const graphics: Partial<Record<LhGraphics, string>> = {};
   if (LH_RUNS > 0) {
+    for (const g of ['own', 'swiftshader'] as const) graphics[g] = await graphicsStatus(g, notes);
     for (const target of lighthousePages) for (const preset of target.presets) {
       const name = `Lighthouse ${preset}${target.label}`;
       log(`${name}, ${LH_RUNS} run(s)…`);
@@ -539,6 +567,7 @@ async function main(): Promise<void> {
   console.log(`- node ${process.version}; Chromium ${chromiumVersion} at ${chromiumPath()}, headless; playwright-core; Lighthouse ${lhVersion}`);
   console.log(`- CPU: ${cpus()[0]?.model ?? '?'} × ${cpus().length}; load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} (at the end)`);
   console.log(`- Chromium flags: ${[...CHROMIUM_FLAGS, ...EXTRA_FLAGS].join(' ')}; Lighthouse: --headless=new --remote-debugging-port=0 ${LH_FLAGS.own.join(' ')} (Chromium's own graphics: software compositing, WebGL in SwiftShader), and for the rows marked "SwiftShader as the GPU" ${LH_FLAGS.swiftshader.join(' ')}`);
+  if (graphics.own) console.log(`- chrome://gpu in Lighthouse's Chromium: ${graphics.own}; with SwiftShader as the GPU: ${graphics.swiftshader}`);
   console.log(`- viewport ${VIEWPORT.width}×${VIEWPORT.height} at scale 1; site built by vite build (production), served by tests/browser/server.ts (Brotli copies from the build, else gzip; CSP, COOP)`);
   console.log(`- Lighthouse presets: desktop = lighthouse/core/config/desktop-config.js, mobile = the default config (simulated throttling); ${LH_RUNS} run(s) each, a fresh Chromium per run`);
   if (failed && process.env.BENCH_STRICT === '1') process.exitCode = 1;
