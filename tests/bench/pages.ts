@@ -346,9 +346,12 @@ async function graphicsStatus(graphics: LhGraphics, notes: string[]): Promise<st
     try {
       const page = await browser.contexts()[0]!.newPage();
       await page.goto('chrome://gpu');
-      const read = () => document.querySelector('info-view')?.shadowRoot?.textContent ?? '';
-      await page.waitForFunction(() => (document.querySelector('info-view')?.shadowRoot?.textContent ?? '').includes('Compositing:'), null, { timeout: 15_000 });
-      const text = (await page.evaluate(read)).replace(/\s+/g, ' ');
+      // The page fills in its report after loading: wait until the feature list is there, and take its text.
+      const report = await page.waitForFunction(() => {
+        const text = document.querySelector('info-view')?.shadowRoot?.textContent ?? '';
+        return text.includes('Compositing:') && text;
+      }, null, { timeout: 15_000 });
+      const text = String(await report.jsonValue()).replace(/\s+/g, ' ');
       const item = (name: string) => new RegExp(`\\*\\s*${name}: ([^*]+)`).exec(text)?.[1]?.trim() ?? '?';
       return `Compositing: ${item('Compositing')}; Rasterization: ${item('Rasterization')}; WebGL: ${item('WebGL')}`;
     } finally {
